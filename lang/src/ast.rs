@@ -1,0 +1,446 @@
+//! The scene AST: what the interpreter hands the renderer once every directive, macro and
+//! expression has been evaluated. Values are final (numbers, not expressions), transforms are
+//! already composed in POV-Ray's order, and CSG children and textures already carry the
+//! transforms written after them. The renderer never needs to know how a value was spelt.
+
+use crate::math::{Transform, Vec3};
+use crate::source::Span;
+
+/// A colour with POV-Ray's five channels: red, green, blue, filter, transmit.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Colour {
+    pub r: f64,
+    pub g: f64,
+    pub b: f64,
+    pub f: f64,
+    pub t: f64,
+}
+
+impl Colour {
+    pub const BLACK: Colour = Colour::rgb(0.0, 0.0, 0.0);
+    pub const WHITE: Colour = Colour::rgb(1.0, 1.0, 1.0);
+
+    pub const fn rgb(r: f64, g: f64, b: f64) -> Colour {
+        Colour { r, g, b, f: 0.0, t: 0.0 }
+    }
+    pub const fn rgbft(r: f64, g: f64, b: f64, f: f64, t: f64) -> Colour {
+        Colour { r, g, b, f, t }
+    }
+    pub fn gray(v: f64) -> Colour {
+        Colour::rgb(v, v, v)
+    }
+    pub fn to_array(self) -> [f64; 5] {
+        [self.r, self.g, self.b, self.f, self.t]
+    }
+    pub fn from_array(a: [f64; 5]) -> Colour {
+        Colour::rgbft(a[0], a[1], a[2], a[3], a[4])
+    }
+    /// POV-Ray's luminance weights (`.gray`, ADC tests).
+    pub fn grey(self) -> f64 {
+        0.297 * self.r + 0.589 * self.g + 0.114 * self.b
+    }
+}
+
+/// The whole scene after parsing.
+#[derive(Clone, Debug)]
+pub struct Scene {
+    pub camera: Camera,
+    pub lights: Vec<Light>,
+    pub objects: Vec<Object>,
+    pub global: GlobalSettings,
+    /// `background { C }`, kept as written (five channels); default `<0,0,0,0,1>`.
+    pub background: Colour,
+    /// The language version in force at the end of parsing (3.7 → 3.7).
+    pub language_version: f64,
+    /// Whether any `#version` directive was seen. Without one POV-Ray renders as 3.62:
+    /// no gamma handling and the legacy transparency formula.
+    pub version_set: bool,
+}
+
+impl Scene {
+    /// POV-Ray's `EffectiveLanguageVersion`, ×100 (370, 362, …).
+    pub fn effective_version(&self) -> u32 {
+        if self.version_set {
+            (self.language_version * 100.0 + 0.5) as u32
+        } else {
+            362
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct GlobalSettings {
+    /// `None` when the scene never set `assumed_gamma`.
+    pub assumed_gamma: Option<f64>,
+    /// Already clamped to 1..=256.
+    pub max_trace_level: u32,
+    pub adc_bailout: f64,
+    pub ambient_light: Colour,
+    pub irid_wavelength: Colour,
+    pub noise_generator: u32,
+    pub number_of_waves: u32,
+}
+
+impl Default for GlobalSettings {
+    fn default() -> Self {
+        GlobalSettings {
+            assumed_gamma: None,
+            max_trace_level: 5,
+            adc_bailout: 1.0 / 255.0,
+            ambient_light: Colour::WHITE,
+            irid_wavelength: Colour::rgb(0.70, 0.52, 0.48),
+            noise_generator: 2,
+            number_of_waves: 10,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum CameraKind {
+    Perspective,
+    Orthographic,
+    Fisheye,
+    UltraWideAngle,
+    Omnimax,
+    Panoramic,
+    Spherical,
+    Cylinder(u8),
+}
+
+/// A camera with POV-Ray's fixed-order resolution already done (§4.4 of the brief):
+/// `angle` and `look_at` are folded into the four vectors, and the camera's own
+/// transforms are applied to them.
+#[derive(Clone, Debug)]
+pub struct Camera {
+    pub kind: CameraKind,
+    pub location: Vec3,
+    pub direction: Vec3,
+    pub right: Vec3,
+    pub up: Vec3,
+    /// Only meaningful for the non-perspective projections that take an angle.
+    pub angle: Option<f64>,
+    pub span: Option<Span>,
+}
+
+impl Default for Camera {
+    fn default() -> Self {
+        Camera {
+            kind: CameraKind::Perspective,
+            location: Vec3::ZERO,
+            direction: Vec3::Z,
+            right: Vec3::new(1.33, 0.0, 0.0),
+            up: Vec3::Y,
+            angle: None,
+            span: None,
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum LightKind {
+    Point,
+    Spot { radius: f64, falloff: f64, tightness: f64 },
+    Cylinder { radius: f64, falloff: f64, tightness: f64 },
+}
+
+#[derive(Clone, Debug)]
+pub struct AreaLight {
+    pub axis1: Vec3,
+    pub axis2: Vec3,
+    pub size1: u32,
+    pub size2: u32,
+    pub adaptive: u32,
+    pub jitter: bool,
+    pub circular: bool,
+    pub orient: bool,
+}
+
+#[derive(Clone, Debug)]
+pub struct Light {
+    pub location: Vec3,
+    /// RGB only; filter and transmit are dropped at parse time.
+    pub colour: Colour,
+    pub kind: LightKind,
+    pub point_at: Vec3,
+    pub parallel: bool,
+    /// `shadowless`: no shadow rays and no highlights.
+    pub shadowless: bool,
+    pub fade_distance: f64,
+    pub fade_power: f64,
+    pub area: Option<AreaLight>,
+    pub media_interaction: bool,
+    pub media_attenuation: bool,
+    pub span: Option<Span>,
+}
+
+impl Light {
+    pub fn point(location: Vec3, colour: Colour) -> Light {
+        Light {
+            location,
+            colour,
+            kind: LightKind::Point,
+            point_at: Vec3::Z,
+            parallel: false,
+            shadowless: false,
+            fade_distance: 0.0,
+            fade_power: 0.0,
+            area: None,
+            media_interaction: true,
+            media_attenuation: false,
+            span: None,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CsgOp {
+    Union,
+    Merge,
+    Intersection,
+    /// Stored as an intersection whose later children are already inverted, as POV-Ray
+    /// does at parse time; kept distinct only for messages and statistics.
+    Difference,
+}
+
+/// Canonical shapes. Parameters are in object space; `Object::transform` maps them to the
+/// world. Shapes that POV-Ray itself stores canonically (torus, …) keep their canonical form.
+#[derive(Clone, Debug)]
+pub enum Shape {
+    Sphere { center: Vec3, radius: f64 },
+    /// `plane { N, d }`: `normal` is unit length; the surface is `normal·P = distance`.
+    Plane { normal: Vec3, distance: f64 },
+    /// Corners sorted per axis.
+    Box { min: Vec3, max: Vec3 },
+    Cylinder { base: Vec3, cap: Vec3, radius: f64, open: bool },
+    Cone { base: Vec3, base_radius: f64, cap: Vec3, cap_radius: f64, open: bool },
+    Torus { major: f64, minor: f64, sturm: bool },
+    Disc { center: Vec3, normal: Vec3, radius: f64, hole_radius: f64 },
+    Triangle { a: Vec3, b: Vec3, c: Vec3 },
+    SmoothTriangle { a: Vec3, na: Vec3, b: Vec3, nb: Vec3, c: Vec3, nc: Vec3 },
+    Csg { op: CsgOp, children: Vec<Object> },
+    /// A shape the interpreter parsed but the AST has no form for yet. The renderer warns
+    /// once per `keyword` and location and leaves it out.
+    Unsupported { keyword: String },
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ObjectFlags {
+    pub inverse: bool,
+    pub hollow: bool,
+    pub no_shadow: bool,
+    pub no_image: bool,
+    pub no_reflection: bool,
+    pub no_radiosity: bool,
+    pub double_illuminate: bool,
+}
+
+#[derive(Clone, Debug)]
+pub struct Object {
+    pub shape: Shape,
+    /// Object space → world.
+    pub transform: Transform,
+    /// Layered texture, **top layer first**. Empty only for CSG parents whose children carry
+    /// their own; after post-processing every leaf has at least one layer.
+    pub texture: Vec<Texture>,
+    pub interior_texture: Option<Vec<Texture>>,
+    pub interior: Interior,
+    pub flags: ObjectFlags,
+    pub clipped_by: Vec<Object>,
+    pub bounded_by: Vec<Object>,
+    /// Where the object statement starts, for diagnostics and `explain`.
+    pub span: Option<Span>,
+}
+
+/// One texture layer.
+#[derive(Clone, Debug)]
+pub struct Texture {
+    pub pigment: Pigment,
+    pub normal: Option<Normal>,
+    pub finish: Finish,
+}
+
+/// A pigment: a pattern with what each pattern value maps to.
+#[derive(Clone, Debug)]
+pub struct Pigment {
+    pub pattern: Pattern,
+    /// Colours of a pattern that picks by index (`checker A, B`, `hexagon A, B, C`, `brick`).
+    pub list: Vec<PigmentEntry>,
+    /// Colour or pigment map for continuous patterns, sorted as written.
+    pub map: Vec<(f64, PigmentEntry)>,
+    pub modifiers: PatternModifiers,
+    /// Texture space → world (pattern lookup goes through the inverse).
+    pub transform: Transform,
+}
+
+impl Pigment {
+    pub fn solid(c: Colour) -> Pigment {
+        Pigment {
+            pattern: Pattern::Solid(c),
+            list: Vec::new(),
+            map: Vec::new(),
+            modifiers: PatternModifiers::default(),
+            transform: Transform::IDENTITY,
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+pub enum PigmentEntry {
+    Colour(Colour),
+    Pigment(Box<Pigment>),
+}
+
+/// A pattern's identity and its own parameters. Wave shaping, turbulence and warps are in
+/// `PatternModifiers`.
+#[derive(Clone, Debug)]
+pub enum Pattern {
+    Solid(Colour),
+    Checker,
+    Hexagon,
+    Brick { size: Vec3, mortar: f64 },
+    Gradient(Vec3),
+    /// A pattern the interpreter parsed but the AST has no form for yet.
+    Unsupported { keyword: String, span: Option<Span> },
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Wave {
+    Ramp,
+    Sine,
+    Triangle,
+    Scallop,
+    Cubic,
+    Poly(f64),
+}
+
+#[derive(Clone, Debug)]
+pub struct PatternModifiers {
+    pub frequency: f64,
+    pub phase: f64,
+    pub wave: Wave,
+    pub turbulence: Option<Turbulence>,
+}
+
+impl Default for PatternModifiers {
+    fn default() -> Self {
+        PatternModifiers {
+            frequency: 1.0,
+            phase: 0.0,
+            wave: Wave::Ramp,
+            turbulence: None,
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct Turbulence {
+    pub amount: Vec3,
+    pub octaves: u32,
+    pub omega: f64,
+    pub lambda: f64,
+}
+
+#[derive(Clone, Debug)]
+pub struct Normal {
+    pub pattern: Pattern,
+    pub amount: f64,
+    pub modifiers: PatternModifiers,
+    pub transform: Transform,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Reflection {
+    pub min: Colour,
+    pub max: Colour,
+    pub fresnel: bool,
+    pub falloff: f64,
+    /// Stored as 1/exponent, as POV-Ray stores it.
+    pub inv_exponent: f64,
+    pub metallic: f64,
+}
+
+impl Default for Reflection {
+    fn default() -> Self {
+        Reflection {
+            min: Colour::BLACK,
+            max: Colour::BLACK,
+            fresnel: false,
+            falloff: 1.0,
+            inv_exponent: 1.0,
+            metallic: 0.0,
+        }
+    }
+}
+
+/// Finish with POV-Ray 3.7's defaults (§1.1 of the brief).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Finish {
+    pub ambient: Colour,
+    pub emission: Colour,
+    pub diffuse: f64,
+    pub diffuse_back: f64,
+    pub brilliance: f64,
+    pub phong: f64,
+    pub phong_size: f64,
+    pub specular: f64,
+    /// As written (`roughness 0.05`); the exponent is its reciprocal.
+    pub roughness: f64,
+    pub metallic: f64,
+    pub crand: f64,
+    pub reflection: Reflection,
+    pub conserve_energy: bool,
+    pub irid: f64,
+    pub irid_thickness: f64,
+    pub irid_turbulence: f64,
+}
+
+impl Default for Finish {
+    fn default() -> Self {
+        Finish {
+            ambient: Colour::gray(0.1),
+            emission: Colour::BLACK,
+            diffuse: 0.6,
+            diffuse_back: 0.0,
+            brilliance: 1.0,
+            phong: 0.0,
+            phong_size: 40.0,
+            specular: 0.0,
+            roughness: 0.05,
+            metallic: 0.0,
+            crand: 0.0,
+            reflection: Reflection::default(),
+            conserve_energy: false,
+            irid: 0.0,
+            irid_thickness: 0.0,
+            irid_turbulence: 0.0,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Interior {
+    pub ior: f64,
+    pub caustics: f64,
+    pub dispersion: f64,
+    pub dispersion_samples: u32,
+    pub fade_distance: f64,
+    pub fade_power: f64,
+    pub fade_colour: Colour,
+    /// Old `refraction` keyword factor.
+    pub refraction: f64,
+}
+
+impl Default for Interior {
+    fn default() -> Self {
+        Interior {
+            ior: 1.0,
+            caustics: 0.0,
+            dispersion: 1.0,
+            dispersion_samples: 7,
+            fade_distance: 0.0,
+            fade_power: 0.0,
+            fade_colour: Colour::BLACK,
+            refraction: 1.0,
+        }
+    }
+}
