@@ -21,7 +21,13 @@ impl Colour {
     pub const WHITE: Colour = Colour::rgb(1.0, 1.0, 1.0);
 
     pub const fn rgb(r: f64, g: f64, b: f64) -> Colour {
-        Colour { r, g, b, f: 0.0, t: 0.0 }
+        Colour {
+            r,
+            g,
+            b,
+            f: 0.0,
+            t: 0.0,
+        }
     }
     pub const fn rgbft(r: f64, g: f64, b: f64, f: f64, t: f64) -> Colour {
         Colour { r, g, b, f, t }
@@ -50,6 +56,8 @@ pub struct Scene {
     pub global: GlobalSettings,
     /// `background { C }`, kept as written (five channels); default `<0,0,0,0,1>`.
     pub background: Colour,
+    /// The last `sky_sphere { … }` of the scene, if any.
+    pub sky_sphere: Option<SkySphere>,
     /// The language version in force at the end of parsing (3.7 → 3.7).
     pub language_version: f64,
     /// Whether any `#version` directive was seen. Without one POV-Ray renders as 3.62:
@@ -68,6 +76,18 @@ impl Scene {
     }
 }
 
+/// `sky_sphere { pigment {…} … [emission C] [transforms] }`.
+#[derive(Clone, Debug)]
+pub struct SkySphere {
+    /// As written: the **last** one is the outermost layer. Each keeps its own transform.
+    pub pigments: Vec<Pigment>,
+    /// RGB, default white.
+    pub emission: Colour,
+    /// The sky sphere's own transforms; the ray direction goes through its inverse before
+    /// the pigments' own transforms.
+    pub transform: Transform,
+}
+
 #[derive(Clone, Debug)]
 pub struct GlobalSettings {
     /// `None` when the scene never set `assumed_gamma`.
@@ -79,6 +99,9 @@ pub struct GlobalSettings {
     pub irid_wavelength: Colour,
     pub noise_generator: u32,
     pub number_of_waves: u32,
+    /// A `radiosity {}` block was given (its settings are not kept). POV-Ray 3.7 then
+    /// ignores `ambient` at the default quality (+Q9), even without computing radiosity.
+    pub radiosity: bool,
 }
 
 impl Default for GlobalSettings {
@@ -91,6 +114,7 @@ impl Default for GlobalSettings {
             irid_wavelength: Colour::rgb(0.70, 0.52, 0.48),
             noise_generator: 2,
             number_of_waves: 10,
+            radiosity: false,
         }
     }
 }
@@ -139,8 +163,19 @@ impl Default for Camera {
 #[derive(Clone, Debug, PartialEq)]
 pub enum LightKind {
     Point,
-    Spot { radius: f64, falloff: f64, tightness: f64 },
-    Cylinder { radius: f64, falloff: f64, tightness: f64 },
+    /// `radius` and `falloff` are the half-angles in degrees as written (POV-Ray stores their
+    /// cosines); `tightness` as written.
+    Spot {
+        radius: f64,
+        falloff: f64,
+        tightness: f64,
+    },
+    /// `radius` and `falloff` are distances from the axis; cylinder lights are also `parallel`.
+    Cylinder {
+        radius: f64,
+        falloff: f64,
+        tightness: f64,
+    },
 }
 
 #[derive(Clone, Debug)]
@@ -170,6 +205,10 @@ pub struct Light {
     pub area: Option<AreaLight>,
     pub media_interaction: bool,
     pub media_attenuation: bool,
+    /// `looks_like { obj }`, already moved to the light's location and flagged `no_shadow`.
+    /// Only set on lights held in identifiers or CSG: when the scene is assembled the object
+    /// is moved to `Scene::objects`, so the renderer always sees `None` here.
+    pub looks_like: Option<Box<Object>>,
     pub span: Option<Span>,
 }
 
@@ -187,6 +226,7 @@ impl Light {
             area: None,
             media_interaction: true,
             media_attenuation: false,
+            looks_like: None,
             span: None,
         }
     }
@@ -206,25 +246,80 @@ pub enum CsgOp {
 /// world. Shapes that POV-Ray itself stores canonically (torus, …) keep their canonical form.
 #[derive(Clone, Debug)]
 pub enum Shape {
-    Sphere { center: Vec3, radius: f64 },
+    Sphere {
+        center: Vec3,
+        radius: f64,
+    },
     /// `plane { N, d }`: `normal` is unit length; the surface is `normal·P = distance`.
-    Plane { normal: Vec3, distance: f64 },
+    Plane {
+        normal: Vec3,
+        distance: f64,
+    },
     /// Corners sorted per axis.
-    Box { min: Vec3, max: Vec3 },
-    Cylinder { base: Vec3, cap: Vec3, radius: f64, open: bool },
-    Cone { base: Vec3, base_radius: f64, cap: Vec3, cap_radius: f64, open: bool },
-    Torus { major: f64, minor: f64, sturm: bool },
-    Disc { center: Vec3, normal: Vec3, radius: f64, hole_radius: f64 },
-    Triangle { a: Vec3, b: Vec3, c: Vec3 },
-    SmoothTriangle { a: Vec3, na: Vec3, b: Vec3, nb: Vec3, c: Vec3, nc: Vec3 },
-    Csg { op: CsgOp, children: Vec<Object> },
+    Box {
+        min: Vec3,
+        max: Vec3,
+    },
+    Cylinder {
+        base: Vec3,
+        cap: Vec3,
+        radius: f64,
+        open: bool,
+    },
+    Cone {
+        base: Vec3,
+        base_radius: f64,
+        cap: Vec3,
+        cap_radius: f64,
+        open: bool,
+    },
+    Torus {
+        major: f64,
+        minor: f64,
+        sturm: bool,
+    },
+    Disc {
+        center: Vec3,
+        normal: Vec3,
+        radius: f64,
+        hole_radius: f64,
+    },
+    Triangle {
+        a: Vec3,
+        b: Vec3,
+        c: Vec3,
+    },
+    SmoothTriangle {
+        a: Vec3,
+        na: Vec3,
+        b: Vec3,
+        nb: Vec3,
+        c: Vec3,
+        nc: Vec3,
+    },
+    /// Children are in **world space**: transforms written on the CSG are applied to every
+    /// child (and its textures) at parse time, so the CSG object's own `transform` stays the
+    /// identity. A child without texture has inherited the parent's (or the default) one.
+    /// `mesh`/`mesh2` are read as unions of triangles; a degenerate triangle is an empty
+    /// union.
+    Csg {
+        op: CsgOp,
+        children: Vec<Object>,
+    },
+    /// A light source written inside a CSG or an object identifier. When the scene is
+    /// assembled every such light is moved to `Scene::lights`; the renderer never sees it.
+    Light(Box<Light>),
     /// A shape the interpreter parsed but the AST has no form for yet. The renderer warns
     /// once per `keyword` and location and leaves it out.
-    Unsupported { keyword: String },
+    Unsupported {
+        keyword: String,
+    },
 }
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct ObjectFlags {
+    /// Flips the inside test of a leaf. Never set on a CSG: `inverse` on a CSG is applied
+    /// by the parser to its children and operation (De Morgan), as POV-Ray does.
     pub inverse: bool,
     pub hollow: bool,
     pub no_shadow: bool,
@@ -265,7 +360,9 @@ pub struct Pigment {
     pub pattern: Pattern,
     /// Colours of a pattern that picks by index (`checker A, B`, `hexagon A, B, C`, `brick`).
     pub list: Vec<PigmentEntry>,
-    /// Colour or pigment map for continuous patterns, sorted as written.
+    /// Colour or pigment map for continuous patterns, sorted as written. Pigments in `list`
+    /// and `map` are evaluated at this pigment's texture-space point (their own transforms
+    /// come on top), so transforming this pigment moves them too.
     pub map: Vec<(f64, PigmentEntry)>,
     pub modifiers: PatternModifiers,
     /// Texture space → world (pattern lookup goes through the inverse).
@@ -297,10 +394,17 @@ pub enum Pattern {
     Solid(Colour),
     Checker,
     Hexagon,
-    Brick { size: Vec3, mortar: f64 },
+    /// `mortar` as written (POV-Ray stores it less 2e-10).
+    Brick {
+        size: Vec3,
+        mortar: f64,
+    },
     Gradient(Vec3),
     /// A pattern the interpreter parsed but the AST has no form for yet.
-    Unsupported { keyword: String, span: Option<Span> },
+    Unsupported {
+        keyword: String,
+        span: Option<Span>,
+    },
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -383,7 +487,8 @@ pub struct Finish {
     pub phong: f64,
     pub phong_size: f64,
     pub specular: f64,
-    /// As written (`roughness 0.05`); the exponent is its reciprocal.
+    /// As written (`roughness 0.05`); the exponent is its reciprocal, except that
+    /// `roughness 0` (warned) gives exponent 0 as in POV-Ray.
     pub roughness: f64,
     pub metallic: f64,
     pub crand: f64,
@@ -392,6 +497,11 @@ pub struct Finish {
     pub irid: f64,
     pub irid_thickness: f64,
     pub irid_turbulence: f64,
+    /// `ior`/`caustics`/`refraction` written in the finish (old syntax). The parser moves
+    /// them to the object's interior when the object is complete; the renderer ignores them.
+    pub legacy_ior: Option<f64>,
+    pub legacy_caustics: Option<f64>,
+    pub legacy_refraction: Option<f64>,
 }
 
 impl Default for Finish {
@@ -413,6 +523,9 @@ impl Default for Finish {
             irid: 0.0,
             irid_thickness: 0.0,
             irid_turbulence: 0.0,
+            legacy_ior: None,
+            legacy_caustics: None,
+            legacy_refraction: None,
         }
     }
 }
@@ -420,6 +533,7 @@ impl Default for Finish {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Interior {
     pub ior: f64,
+    /// As written; POV-Ray's renderer uses `caustics * 45`.
     pub caustics: f64,
     pub dispersion: f64,
     pub dispersion_samples: u32,

@@ -1,7 +1,7 @@
 //! Diagnostics: errors and warnings with a primary span and the include and macro chain
 //! that led to it. Rendering (rustc style or POV-Ray's one-line style) lives here too.
 
-use crate::source::Span;
+use crate::source::{SourceMap, Span};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Severity {
@@ -29,13 +29,212 @@ pub struct Diagnostic {
 
 impl Diagnostic {
     pub fn error(message: impl Into<String>, span: Option<Span>) -> Diagnostic {
-        Diagnostic { severity: Severity::Error, message: message.into(), span, chain: Vec::new(), help: None }
+        Diagnostic {
+            severity: Severity::Error,
+            message: message.into(),
+            span,
+            chain: Vec::new(),
+            help: None,
+        }
     }
     pub fn warning(message: impl Into<String>, span: Option<Span>) -> Diagnostic {
-        Diagnostic { severity: Severity::Warning, message: message.into(), span, chain: Vec::new(), help: None }
+        Diagnostic {
+            severity: Severity::Warning,
+            message: message.into(),
+            span,
+            chain: Vec::new(),
+            help: None,
+        }
     }
     pub fn with_help(mut self, help: impl Into<String>) -> Diagnostic {
         self.help = Some(help.into());
         self
+    }
+}
+
+/// How diagnostics are rendered.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Style {
+    /// rustc-like: message, source line with a caret, the include/macro chain and help.
+    Rustc,
+    /// POV-Ray's console form: `File 'x.pov' line N: Parse Error: …`, wrapped at 80 columns.
+    PovRay,
+}
+
+/// Renders `diags` (pointing into `sources`) as text, one diagnostic after another.
+pub fn render_diagnostics(diags: &[Diagnostic], sources: &SourceMap, style: Style) -> String {
+    match style {
+        Style::Rustc => render_rustc(diags, sources),
+        Style::PovRay => diags
+            .iter()
+            .map(|d| render_pov(d, sources) + "\n")
+            .collect(),
+    }
+}
+
+fn chain_note(link: &ChainLink) -> (Span, String) {
+    match link {
+        ChainLink::Include { at } => (*at, "in file included here".to_string()),
+        ChainLink::Macro { name, at } => (*at, format!("in macro `{name}` called here")),
+    }
+}
+
+/// Chain links shown per diagnostic; recursion repeats are folded first.
+const MAX_CHAIN: usize = 12;
+
+/// Folds runs of identical links (recursive macro calls) into `(link, count)`.
+fn collapse(chain: &[ChainLink]) -> Vec<(&ChainLink, usize)> {
+    let mut out: Vec<(&ChainLink, usize)> = Vec::new();
+    for link in chain {
+        match out.last_mut() {
+            Some((l, n)) if *l == link => *n += 1,
+            _ => out.push((link, 1)),
+        }
+    }
+    out
+}
+
+fn range(span: Span, sources: &SourceMap) -> std::ops::Range<usize> {
+    let len = sources.get(span.file).text.len();
+    let start = (span.start as usize).min(len);
+    start..(span.end as usize).clamp(start, len)
+}
+
+fn render_rustc(diags: &[Diagnostic], sources: &SourceMap) -> String {
+    use codespan_reporting::diagnostic::{Diagnostic as CsDiag, Label};
+    use codespan_reporting::files::SimpleFiles;
+    use codespan_reporting::term::{self, termcolor::NoColor};
+
+    let mut files = SimpleFiles::new();
+    for f in sources.files() {
+        files.add(f.name.as_str(), f.text.as_str());
+    }
+    let config = term::Config::default();
+    let mut out = NoColor::new(Vec::new());
+    for d in diags {
+        let mut cd = match d.severity {
+            Severity::Error => CsDiag::error(),
+            Severity::Warning => CsDiag::warning(),
+        }
+        .with_message(&d.message);
+        let known = |s: &Span| (s.file.0 as usize) < sources.files().len();
+        let mut labels = Vec::new();
+        if let Some(s) = d.span.filter(known) {
+            labels.push(Label::primary(s.file.0 as usize, range(s, sources)));
+        }
+        for (link, times) in collapse(&d.chain).into_iter().take(MAX_CHAIN) {
+            let (s, mut note) = chain_note(link);
+            if times > 1 {
+                note = format!("{note} ({times} times)");
+            }
+            if known(&s) {
+                labels.push(
+                    Label::secondary(s.file.0 as usize, range(s, sources)).with_message(note),
+                );
+            }
+        }
+        cd = cd.with_labels(labels);
+        if let Some(h) = &d.help {
+            cd = cd.with_notes(vec![format!("help: {h}")]);
+        }
+        // Rendering into memory cannot fail for spans checked above.
+        let _ = term::emit(&mut out, &config, &files, &cd);
+    }
+    String::from_utf8_lossy(&out.into_inner()).into_owned()
+}
+
+fn render_pov(d: &Diagnostic, sources: &SourceMap) -> String {
+    let kind = match d.severity {
+        Severity::Error => "Parse Error",
+        Severity::Warning => "Parse Warning",
+    };
+    let message = d.message.replace('\n', " ");
+    let line = match d
+        .span
+        .filter(|s| (s.file.0 as usize) < sources.files().len())
+    {
+        Some(s) => {
+            let (name, line, _) = sources.locate(s);
+            format!("File '{name}' line {line}: {kind}: {message}")
+        }
+        None => format!("{kind}: {message}"),
+    };
+    wrap80(&line)
+}
+
+/// POV-Ray's console wrapping: a line that reaches 80 characters breaks at the last
+/// whitespace within its final 20 characters (else at 80), and the break character starts
+/// the continuation line.
+pub fn wrap80(text: &str) -> String {
+    const WIDTH: usize = 80;
+    let mut out = String::new();
+    let mut rest: Vec<char> = text.chars().collect();
+    while rest.len() >= WIDTH {
+        let cut = (WIDTH - 20..WIDTH)
+            .rev()
+            .find(|&i| rest[i].is_whitespace())
+            .unwrap_or(WIDTH);
+        out.extend(&rest[..cut]);
+        out.push('\n');
+        rest.drain(..cut);
+    }
+    out.extend(rest);
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::source::{FileId, SourceFile};
+
+    fn sources() -> SourceMap {
+        let mut m = SourceMap::default();
+        m.add(SourceFile::new(
+            "a.pov".into(),
+            "a.pov".into(),
+            "#declare A = 1;\nsphere { Foo }\n".into(),
+        ));
+        m
+    }
+
+    #[test]
+    fn pov_style_has_file_and_line_and_wraps_like_povray() {
+        let span = Span {
+            file: FileId(0),
+            start: 25,
+            end: 28,
+        };
+        let d = Diagnostic::error(
+            "No matching } in 'pigment', undeclared identifier 'Foo' found instead",
+            Some(span),
+        );
+        let w = Diagnostic::warning("x", None);
+        assert_eq!(
+            render_diagnostics(&[d, w], &sources(), Style::PovRay),
+            "File 'a.pov' line 2: Parse Error: No matching } in 'pigment', undeclared\n identifier 'Foo' found instead\nParse Warning: x\n"
+        );
+    }
+
+    #[test]
+    fn long_lines_wrap_with_a_leading_space() {
+        let w = wrap80(&format!("{} tail", "word ".repeat(17)));
+        let lines: Vec<&str> = w.lines().collect();
+        assert_eq!(lines.len(), 2);
+        assert!(lines[0].len() < 80 && lines[1].starts_with(' '));
+    }
+
+    #[test]
+    fn rustc_style_shows_the_line_and_help() {
+        let span = Span {
+            file: FileId(0),
+            start: 25,
+            end: 28,
+        };
+        let d = Diagnostic::error("undeclared identifier 'Foo'", Some(span))
+            .with_help("did you mean 'Fo'?");
+        let s = render_diagnostics(&[d], &sources(), Style::Rustc);
+        assert!(s.contains("error: undeclared identifier 'Foo'"), "{s}");
+        assert!(s.contains("a.pov:2:10"), "{s}");
+        assert!(s.contains("help: did you mean"), "{s}");
     }
 }

@@ -1,17 +1,42 @@
 //! povrs-lang: the POV-Ray 3.7 scene description language.
 //!
 //! Pipeline: source text → [`lexer`] tokens → the directive and macro interpreter
-//! (token-level: directives may appear inside any statement, macro bodies are replayed as
-//! tokens) → scene grammar → [`ast::Scene`]. Nothing here knows about rendering.
+//! ([`parser`], token-level: directives may appear inside any statement, macro bodies are
+//! replayed as tokens) → scene grammar ([`scene`]) → [`ast::Scene`]. Nothing here knows
+//! about rendering.
 
 pub mod ast;
 pub mod diag;
+mod driver;
+pub mod function;
+pub mod lexer;
 pub mod math;
 pub mod parser;
 pub mod scene;
 pub mod source;
+pub mod spline;
+
+pub use driver::{expand_file, expand_str, parse_file, parse_str, Expansion};
 
 use std::path::PathBuf;
+use std::time::Duration;
+
+/// Geometry questions scenes ask about objects at parse time (`min_extent`, `max_extent`,
+/// `inside`, `trace`). The language crate knows no geometry; the renderer implements this
+/// and installs it in [`ParseOptions::object_queries`].
+pub trait ObjectQueries: Send + Sync + std::fmt::Debug {
+    /// The bounding box of the object in world space, `(min, max)`.
+    fn extents(&self, obj: &ast::Object) -> (math::Vec3, math::Vec3);
+    /// Whether `p` is inside the object.
+    fn inside(&self, obj: &ast::Object, p: math::Vec3) -> bool;
+    /// The first hit of the ray from `origin` along `dir`: `(point, normal)`.
+    fn trace(
+        &self,
+        obj: &ast::Object,
+        origin: math::Vec3,
+        dir: math::Vec3,
+    ) -> Option<(math::Vec3, math::Vec3)>;
+}
 
 /// What the front end needs from the command line.
 #[derive(Clone, Debug, Default)]
@@ -26,6 +51,10 @@ pub struct ParseOptions {
     pub image_height: u32,
     /// `+MV`: initial language version.
     pub initial_version: Option<f64>,
+    /// Parsing that takes longer than this stops with an error (endless `#while` loops).
+    pub parse_timeout: Option<Duration>,
+    /// Answers `min_extent`, `max_extent`, `inside` and `trace`; without it they are errors.
+    pub object_queries: Option<std::sync::Arc<dyn ObjectQueries>>,
 }
 
 /// The result of parsing one scene: the scene when parsing succeeded, every diagnostic
@@ -35,4 +64,6 @@ pub struct ParseOutput {
     pub scene: Option<ast::Scene>,
     pub diagnostics: Vec<diag::Diagnostic>,
     pub sources: source::SourceMap,
+    /// Everything `#debug` printed (also echoed to stderr by `parse_file`).
+    pub debug_output: String,
 }

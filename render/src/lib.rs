@@ -1,3 +1,101 @@
 //! povrs-render: turns a parsed [`lang::ast::Scene`] into a world with acceleration
 //! structures, traces it the way POV-Ray 3.7 does, and writes the image. The `povrs`
-//! command line lives in [`cli`].
+//! command line lives in `cli`.
+//!
+//! Entry point: [`render`] with [`RenderOptions`] → [`RenderResult`] (the [`film::Image`] in
+//! linear working space, warnings as [`lang::diag::Diagnostic`]s, [`Stats`]); then
+//! [`output::write_png`] encodes it.
+
+pub mod accel;
+pub mod camera;
+pub mod cli;
+pub mod colour;
+pub mod film;
+pub mod interior;
+pub mod jitter;
+pub mod lighting;
+pub mod material;
+pub mod math;
+pub mod normal;
+pub mod output;
+pub mod patterns;
+pub mod pigment;
+mod raster;
+mod shading;
+mod shadow;
+pub mod shapes;
+pub mod sky;
+pub mod stats;
+pub mod trace;
+pub mod world;
+
+pub use stats::Stats;
+
+use lang::ast::Scene;
+use lang::diag::Diagnostic;
+
+/// How to render: image size, threads, antialiasing and an optional sub-rectangle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RenderOptions {
+    pub width: u32,
+    pub height: u32,
+    /// Worker threads; 0 = all cores. The image does not depend on it.
+    pub threads: usize,
+    /// Antialiasing threshold (`+A0.3`); `None` = off.
+    pub antialias: Option<f64>,
+    /// Supersampling grid size n (n×n samples) for AA method 1 (`+R`, 1..=9).
+    pub aa_depth: u32,
+    /// Deterministic sub-pixel jitter for AA samples (`+J`).
+    pub jitter: bool,
+    /// Jitter amount (`+J0.5`), 1.0 by default.
+    pub jitter_amount: f64,
+    /// Keep transmit in the image so escaped primary rays become transparent (`+UA`).
+    pub output_alpha: bool,
+    /// Partial render, 0-based pixel rows/columns, half-open `[start, end)`; pixels outside
+    /// stay black and opaque. `None` = image edge.
+    pub start_row: Option<u32>,
+    pub end_row: Option<u32>,
+    pub start_col: Option<u32>,
+    pub end_col: Option<u32>,
+}
+
+impl Default for RenderOptions {
+    fn default() -> Self {
+        RenderOptions {
+            width: 320,
+            height: 240,
+            threads: 0,
+            antialias: None,
+            aa_depth: 3,
+            jitter: true,
+            jitter_amount: 1.0,
+            output_alpha: false,
+            start_row: None,
+            end_row: None,
+            start_col: None,
+            end_col: None,
+        }
+    }
+}
+
+/// What a render produced.
+#[derive(Clone, Debug)]
+pub struct RenderResult {
+    /// Linear working-space colours (encode with [`output::OutputGamma::for_scene`]).
+    pub image: film::Image,
+    /// Unsupported features, each once per keyword and location, with warning severity.
+    pub warnings: Vec<Diagnostic>,
+    pub stats: Stats,
+}
+
+/// Renders `scene` as POV-Ray 3.7 would. The image is in working space; the same
+/// options always give the same pixels, whatever the thread count.
+pub fn render(scene: &Scene, opts: &RenderOptions) -> RenderResult {
+    let (world, warnings) = world::World::build(scene, opts.width, opts.height);
+    let (image, stats) = raster::render_image(&world, opts);
+    RenderResult {
+        image,
+        warnings,
+        stats,
+    }
+}

@@ -3,21 +3,233 @@
 //!
 //! CONTRACT (with the interpreter): the interpreter calls `parse_scene` for the top level and
 //! `parse_declared_item` for the right-hand side of `#declare`/`#local` when it starts with a
-//! scene keyword. Skeleton: the scene-grammar owner replaces the bodies.
+//! scene keyword.
+//!
+//! Modules: `objects` (primitives and object modifiers), `csg` (CSG and tree operations),
+//! `texture` (texture, pigment, normal, finish, interior, material), `camera`, `light`,
+//! `transform`, `settings` (global_settings, background, sky_sphere), `post` (what POV-Ray
+//! does when a top-level object is complete), `tokens` (shared token helpers).
 
-use crate::ast::Scene;
+mod camera;
+mod csg;
+mod light;
+mod mesh;
+mod objects;
+mod post;
+mod settings;
+mod texture;
+mod tokens;
+mod transform;
+
+use crate::ast::{Camera, Colour, GlobalSettings, Normal, Pattern, Scene, Shape};
+use crate::math::Transform;
 use crate::parser::{PResult, Parser, Value};
+use tokens::{expected, parse_int, peek_keyword, skip_block_with_warning};
 
 /// Parses top-level scene statements until end of input.
 pub fn parse_scene(p: &mut Parser) -> PResult<Scene> {
-    let _ = p;
-    unimplemented!()
+    let mut scene = Scene {
+        camera: Camera::default(),
+        lights: Vec::new(),
+        objects: Vec::new(),
+        global: GlobalSettings::default(),
+        background: Colour::rgbft(0.0, 0.0, 0.0, 0.0, 1.0),
+        sky_sphere: None,
+        language_version: 3.7,
+        version_set: false,
+    };
+    let mut state = TopLevel::default();
+    while parse_statement(p, &mut scene, &mut state)? {}
+    if scene.objects.is_empty() && scene.lights.is_empty() {
+        let span = p.peek()?.span;
+        p.warn("No objects in scene.", span);
+    }
+    scene.language_version = p.language_version();
+    scene.version_set = p.version_set();
+    Ok(scene)
+}
+
+/// What the top level remembers between statements.
+#[derive(Default)]
+struct TopLevel {
+    had_camera: bool,
+    gamma_seen: bool,
+}
+
+/// One top-level statement; `false` at end of input.
+fn parse_statement(p: &mut Parser, scene: &mut Scene, state: &mut TopLevel) -> PResult<bool> {
+    let tok = p.peek()?.clone();
+    let span = tok.span;
+    if tok.kind == crate::parser::TokenKind::Eof {
+        return Ok(false);
+    }
+    match peek_keyword(p)? {
+        Some("camera") => {
+            p.next()?;
+            if state.had_camera {
+                p.warn(
+                    "More than one camera in scene. Ignoring previous camera(s).",
+                    span,
+                );
+            }
+            state.had_camera = true;
+            scene.camera = camera::parse_camera(p, span)?;
+        }
+        Some("global_settings") => {
+            p.next()?;
+            settings::parse_global_settings(p, &mut scene.global, &mut state.gamma_seen)?;
+        }
+        Some("background") => {
+            p.next()?;
+            scene.background = settings::parse_background(p)?;
+        }
+        Some("max_trace_level") => {
+            p.next()?;
+            p.warn(
+                "'max_trace_level' should be in global_settings block. Future versions may not \
+                 support 'max_trace_level' outside global_settings.",
+                span,
+            );
+            scene.global.max_trace_level = parse_int(p)?.clamp(1, 256) as u32;
+        }
+        Some("default") => {
+            p.next()?;
+            parse_default(p)?;
+        }
+        Some("sky_sphere") => {
+            p.next()?;
+            if let Some(sky) = settings::parse_sky_sphere(p, span)? {
+                if scene.sky_sphere.is_some() {
+                    p.warn("Only one sky-sphere allowed (last one will be used).", span);
+                }
+                scene.sky_sphere = Some(sky);
+            }
+        }
+        Some(kw @ ("fog" | "rainbow" | "media")) => {
+            p.next()?;
+            skip_block_with_warning(p, kw, span)?;
+        }
+        _ => {
+            let Some(obj) = objects::parse_object(p)? else {
+                return Err(expected(p, "object or directive")?);
+            };
+            post::add_top_level(p, obj, &mut scene.objects, &mut scene.lights);
+        }
+    }
+    Ok(true)
+}
+
+/// `default { texture{…} | pigment{…} | normal{…} | finish{…} }` written without `#`
+/// (POV-Ray's `Parse_Default`), changing the interpreter's default texture like `#default`.
+fn parse_default(p: &mut Parser) -> PResult<()> {
+    tokens::open(p, "default")?;
+    while !p.eat_punct("}")? {
+        let at = p.peek()?.span;
+        match parse_declared_item(p)? {
+            Some(Value::Texture(mut layers)) if !layers.is_empty() => {
+                p.defaults = layers.swap_remove(0)
+            }
+            Some(Value::Pigment(pg)) => p.defaults.pigment = pg,
+            Some(Value::Finish(f)) => p.defaults.finish = f,
+            Some(Value::Normal(n)) => p.defaults.normal = Some(n),
+            Some(v) => return Err(p.error(format!("default cannot take a {}.", v.type_name()), at)),
+            None => return Err(expected(p, "texture, pigment, normal or finish")?),
+        }
+    }
+    Ok(())
 }
 
 /// Parses a scene item (`sphere {…}`, `texture {…}`, `pigment {…}`, `finish {…}`,
 /// `camera {…}`, `light_source {…}`, `transform {…}`, `color_map {…}`, …) as a value, when
 /// the next token starts one. Returns `None` (consuming nothing) otherwise.
 pub fn parse_declared_item(p: &mut Parser) -> PResult<Option<Value>> {
-    let _ = p;
-    unimplemented!()
+    let Some(kw) = peek_keyword(p)? else {
+        return Ok(None);
+    };
+    if objects::starts_object(p)? {
+        let Some(obj) = objects::parse_object(p)? else {
+            return Ok(None);
+        };
+        return Ok(Some(match obj.shape {
+            Shape::Light(l) => Value::Light(*l),
+            _ => Value::Object(Box::new(obj)),
+        }));
+    }
+    let span = p.peek()?.span;
+    let value = match kw {
+        "texture" => {
+            p.next()?;
+            Value::Texture(texture::parse_declared_texture(p)?)
+        }
+        "pigment" => {
+            p.next()?;
+            let base = texture::default_texture(p).pigment;
+            Value::Pigment(texture::pigment::parse_pigment(p, base)?)
+        }
+        "normal" => {
+            p.next()?;
+            let base = texture::default_texture(p).normal;
+            Value::Normal(texture::pigment::parse_normal(p, base)?.unwrap_or_else(flat_normal))
+        }
+        "finish" => {
+            p.next()?;
+            let mut f = texture::default_texture(p).finish;
+            texture::finish::parse_finish(p, &mut f)?;
+            Value::Finish(f)
+        }
+        "interior" => {
+            p.next()?;
+            let mut i = crate::ast::Interior::default();
+            texture::parse_interior(p, &mut i)?;
+            Value::Interior(i)
+        }
+        "camera" => {
+            p.next()?;
+            Value::Camera(camera::parse_camera(p, span)?)
+        }
+        "transform" => {
+            p.next()?;
+            Value::Transform(transform::parse_transform_block(p)?)
+        }
+        "color_map" | "colour_map" => {
+            p.next()?;
+            Value::ColourMap(texture::pigment::parse_colour_map(p)?)
+        }
+        "material" => {
+            p.next()?;
+            texture::parse_declared_material(p, span)?
+        }
+        "sky_sphere" | "fog" | "rainbow" | "media" | "density" => {
+            // Kept as an unsupported value: the warning comes where it is used, so the
+            // many declarations of include files like skies.inc stay quiet.
+            p.next()?;
+            tokens::open(p, kw)?;
+            tokens::skip_to_close(p, kw)?;
+            Value::Unsupported {
+                kind: "unsupported atmospheric identifier",
+            }
+        }
+        _ => return Ok(None),
+    };
+    Ok(Some(value))
+}
+
+/// `normal {}` without a pattern: a constant pattern, i.e. no perturbation.
+fn flat_normal() -> Normal {
+    Normal {
+        pattern: Pattern::Solid(Colour::BLACK),
+        amount: 0.0,
+        modifiers: Default::default(),
+        transform: Transform::IDENTITY,
+    }
+}
+
+/// Parses `src` for unit tests, failing on any error.
+#[cfg(test)]
+pub(crate) fn test_scene(src: &str) -> Scene {
+    let out = crate::parse_str("t.pov", src, &Default::default());
+    match out.scene {
+        Some(s) => s,
+        None => panic!("{:?}", out.diagnostics.last().map(|d| &d.message)),
+    }
 }

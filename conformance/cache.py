@@ -1,0 +1,71 @@
+"""The reference-render cache: POV-Ray is slow and deterministic, so each reference
+image is kept under a key that covers everything that could change it."""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+from conformance.includes import include_closure
+from conformance.render import Renderer, RenderResult, RenderSettings
+
+
+def cache_key(scene: Path, settings: RenderSettings, povray_version: str) -> str:
+    """A hash of the scene, every file it includes, the switches and the POV-Ray version."""
+    digest = hashlib.sha256()
+
+    def feed(label: str, data: bytes) -> None:
+        # Length-prefixed so that no two different inputs hash the same stream.
+        digest.update(f"{label}:{len(data)}:".encode())
+        digest.update(data)
+
+    base = scene.parent
+    feed("version", povray_version.encode())
+    switches = [s.replace(str(base), "<scene dir>") for s in settings.switches(scene)]
+    feed("switches", "\0".join(switches).encode())
+    closure = include_closure(scene, settings.library_paths)
+    for path in closure.files:
+        feed("file", _portable(path, base).encode())
+        feed("content", path.read_bytes())
+    for name in closure.unresolved:
+        feed("unresolved", name.encode())
+    return digest.hexdigest()[:32]
+
+
+def _portable(path: Path, base: Path) -> str:
+    """``path`` relative to the scene folder when inside it, so a checkout can move."""
+    return str(path.relative_to(base)) if path.is_relative_to(base) else str(path)
+
+
+@dataclass(frozen=True)
+class ReferenceCache:
+    """Reference images under ``directory``, rendered by ``renderer`` on a miss."""
+
+    directory: Path
+    renderer: Renderer
+    povray_version: str
+
+    def path_for(self, scene: Path, settings: RenderSettings) -> Path:
+        key = cache_key(scene, settings, self.povray_version)
+        return self.directory / f"{scene.stem}-{key}.png"
+
+    def get(self, scene: Path, settings: RenderSettings) -> tuple[Path, RenderResult]:
+        """The cached reference for ``scene``, rendering it first when absent."""
+        target = self.path_for(scene, settings)
+        if target.is_file():
+            return target, RenderResult.cached()
+        self.directory.mkdir(parents=True, exist_ok=True)
+        # Render beside the target and rename, so a parallel run never sees half a file.
+        fd, temp_name = tempfile.mkstemp(suffix=".png", dir=self.directory)
+        os.close(fd)
+        temp = Path(temp_name)
+        try:
+            result = self.renderer.render(scene, temp, settings)
+            if result.ok:
+                temp.replace(target)
+        finally:
+            temp.unlink(missing_ok=True)
+        return target, result

@@ -1,0 +1,420 @@
+//! The lexer: turns one source file into a vector of tokens with spans, once per file.
+//!
+//! Lexing is eager, but a lexical error is not raised at once: POV-Ray tokenises lazily, so
+//! an error is only fatal when the interpreter actually reaches it. [`Lexed`] therefore keeps
+//! the tokens before the error and the error itself, which the token stream raises when it
+//! runs into the end of the good tokens.
+
+pub mod reserved;
+
+use crate::diag::Diagnostic;
+use crate::source::{FileId, Span};
+use std::collections::HashMap;
+use std::rc::Rc;
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum TokenKind {
+    /// A reserved word, e.g. `sphere`.
+    Keyword(&'static str),
+    Ident(Rc<str>),
+    Float(f64),
+    /// A string literal as the tokenizer keeps it: `\"` is already a quote, every other
+    /// backslash pair is still there (escapes are interpreted where the string is used).
+    Str(Rc<str>),
+    /// Punctuation and operators: `{ } ( ) [ ] < > <= >= = != ! & | + - * / ? : , . ;`
+    /// and `# ' $ % ^ ~`.
+    Punct(&'static str),
+    Eof,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Token {
+    pub kind: TokenKind,
+    pub span: Span,
+}
+
+impl TokenKind {
+    /// How POV-Ray names the token in "Expected …, X found instead".
+    pub fn describe(&self) -> String {
+        match self {
+            TokenKind::Keyword(k) if FLOAT_FUNCTIONS.contains(k) => format!("float function '{k}'"),
+            TokenKind::Keyword(k) if VECTOR_FUNCTIONS.contains(k) => {
+                format!("vector function '{k}'")
+            }
+            TokenKind::Keyword(k) if COLOUR_KEYWORDS.contains(k) => format!("color keyword '{k}'"),
+            TokenKind::Keyword(k) => k.to_string(),
+            TokenKind::Ident(n) => format!("undeclared identifier '{n}'"),
+            TokenKind::Float(_) => "float constant".into(),
+            TokenKind::Str(_) => "string literal".into(),
+            TokenKind::Punct(p) => p.to_string(),
+            TokenKind::Eof => "End of File".into(),
+        }
+    }
+}
+
+/// Keyword classes POV-Ray names in "… found instead" messages.
+const FLOAT_FUNCTIONS: [&str; 38] = [
+    "abs",
+    "acos",
+    "acosh",
+    "asc",
+    "asin",
+    "asinh",
+    "atan",
+    "atan2",
+    "atanh",
+    "bitwise_and",
+    "bitwise_or",
+    "bitwise_xor",
+    "ceil",
+    "cos",
+    "cosh",
+    "defined",
+    "degrees",
+    "dimension_size",
+    "dimensions",
+    "div",
+    "exp",
+    "file_exists",
+    "floor",
+    "int",
+    "inside",
+    "ln",
+    "log",
+    "max",
+    "min",
+    "mod",
+    "pow",
+    "radians",
+    "sin",
+    "sinh",
+    "sqrt",
+    "strcmp",
+    "strlen",
+    "tan",
+];
+const VECTOR_FUNCTIONS: [&str; 14] = [
+    "x",
+    "y",
+    "z",
+    "t",
+    "u",
+    "v",
+    "vaxis_rotate",
+    "vcross",
+    "vnormalize",
+    "vrotate",
+    "vturbulence",
+    "min_extent",
+    "max_extent",
+    "trace",
+];
+const COLOUR_KEYWORDS: [&str; 15] = [
+    "color", "colour", "rgb", "rgbf", "rgbt", "rgbft", "srgb", "srgbf", "srgbt", "srgbft", "red",
+    "green", "blue", "filter", "transmit",
+];
+
+/// The tokens of one file; the last one is always `Eof`. When `error` is set, the tokens stop
+/// where the error was found and the `Eof` stands for the error.
+#[derive(Debug)]
+pub struct Lexed {
+    pub tokens: Vec<Token>,
+    pub error: Option<Box<Diagnostic>>,
+}
+
+const PUNCT2: [&str; 3] = ["<=", ">=", "!="];
+const PUNCT1: [&str; 29] = [
+    "{", "}", "(", ")", "[", "]", "<", ">", "=", "!", "&", "|", "+", "-", "*", "/", "?", ":", ",",
+    ".", ";", "#", "'", "$", "%", "^", "~", "@", "`",
+];
+
+/// Tokenises `text` (file `file`).
+pub fn lex(file: FileId, text: &str) -> Lexed {
+    let mut lx = Lexer {
+        file,
+        src: text.as_bytes(),
+        text,
+        pos: 0,
+        names: HashMap::new(),
+    };
+    let mut tokens = Vec::with_capacity(text.len() / 4);
+    loop {
+        match lx.token() {
+            Ok(Some(t)) => tokens.push(t),
+            Ok(None) => {
+                tokens.push(lx.eof(lx.pos));
+                return Lexed {
+                    tokens,
+                    error: None,
+                };
+            }
+            Err(e) => {
+                let at = e.span.map_or(lx.pos as u32, |s| s.start) as usize;
+                tokens.push(lx.eof(at));
+                return Lexed {
+                    tokens,
+                    error: Some(e),
+                };
+            }
+        }
+    }
+}
+
+struct Lexer<'a> {
+    file: FileId,
+    src: &'a [u8],
+    text: &'a str,
+    pos: usize,
+    names: HashMap<&'a str, Rc<str>>,
+}
+
+type LResult<T> = Result<T, Box<Diagnostic>>;
+
+impl<'a> Lexer<'a> {
+    fn span(&self, start: usize, end: usize) -> Span {
+        Span {
+            file: self.file,
+            start: start as u32,
+            end: end as u32,
+        }
+    }
+    fn eof(&self, at: usize) -> Token {
+        Token {
+            kind: TokenKind::Eof,
+            span: self.span(at, at),
+        }
+    }
+    fn err(&self, msg: &str, start: usize, end: usize) -> Box<Diagnostic> {
+        Box::new(Diagnostic::error(msg, Some(self.span(start, end))))
+    }
+    fn at(&self, i: usize) -> u8 {
+        self.src.get(i).copied().unwrap_or(0)
+    }
+
+    fn token(&mut self) -> LResult<Option<Token>> {
+        self.skip_trivia()?;
+        let start = self.pos;
+        let Some(&c) = self.src.get(start) else {
+            return Ok(None);
+        };
+        let kind = if c.is_ascii_alphabetic() || c == b'_' {
+            self.word()
+        } else if c.is_ascii_digit() || (c == b'.' && self.at(start + 1).is_ascii_digit()) {
+            TokenKind::Float(self.number()?)
+        } else if c == b'"' {
+            TokenKind::Str(self.string()?)
+        } else {
+            TokenKind::Punct(self.punct()?)
+        };
+        Ok(Some(Token {
+            kind,
+            span: self.span(start, self.pos),
+        }))
+    }
+
+    /// Skips whitespace, the characters POV-Ray ignores, and (nested) comments.
+    fn skip_trivia(&mut self) -> LResult<()> {
+        loop {
+            match self.at(self.pos) {
+                b' ' | b'\t' | b'\r' | b'\n' | 0x0c | 0x1a if self.pos < self.src.len() => {
+                    self.pos += 1
+                }
+                0 if self.pos < self.src.len() => self.pos += 1,
+                b'/' if self.at(self.pos + 1) == b'/' => {
+                    while self.pos < self.src.len() && self.src[self.pos] != b'\n' {
+                        self.pos += 1;
+                    }
+                }
+                b'/' if self.at(self.pos + 1) == b'*' => self.block_comment()?,
+                _ => return Ok(()),
+            }
+        }
+    }
+
+    fn block_comment(&mut self) -> LResult<()> {
+        let start = self.pos;
+        let mut depth = 0usize;
+        while self.pos < self.src.len() {
+            match (self.src[self.pos], self.at(self.pos + 1)) {
+                (b'/', b'*') => {
+                    depth += 1;
+                    self.pos += 2;
+                }
+                (b'*', b'/') => {
+                    depth -= 1;
+                    self.pos += 2;
+                    if depth == 0 {
+                        return Ok(());
+                    }
+                }
+                _ => self.pos += 1,
+            }
+        }
+        Err(self.err("No */ closing comment found.", start, start + 2))
+    }
+
+    fn word(&mut self) -> TokenKind {
+        let start = self.pos;
+        while self.at(self.pos).is_ascii_alphanumeric() || self.at(self.pos) == b'_' {
+            self.pos += 1;
+        }
+        let w = &self.text[start..self.pos];
+        if let Some(k) = reserved::lookup(w) {
+            return TokenKind::Keyword(k);
+        }
+        let name = self.names.entry(w).or_insert_with(|| Rc::from(w)).clone();
+        TokenKind::Ident(name)
+    }
+
+    fn digits(&mut self) {
+        while self.at(self.pos).is_ascii_digit() {
+            self.pos += 1;
+        }
+    }
+
+    fn number(&mut self) -> LResult<f64> {
+        let start = self.pos;
+        self.digits();
+        if self.at(self.pos) == b'.' {
+            self.pos += 1;
+            self.digits();
+            if self.at(self.pos) == b'.' && self.at(self.pos + 1).is_ascii_digit() {
+                return Err(self.err(
+                    "Unexpected additional '.' in floating-point number",
+                    start,
+                    self.pos + 1,
+                ));
+            }
+        }
+        if matches!(self.at(self.pos), b'e' | b'E') {
+            let sign = matches!(self.at(self.pos + 1), b'+' | b'-') as usize;
+            if self.at(self.pos + 1 + sign).is_ascii_digit() {
+                self.pos += 1 + sign;
+                self.digits();
+            }
+        }
+        self.text[start..self.pos]
+            .parse()
+            .map_err(|_| self.err("Illegal floating-point number.", start, self.pos))
+    }
+
+    fn string(&mut self) -> LResult<Rc<str>> {
+        let start = self.pos;
+        self.pos += 1;
+        let mut out = String::new();
+        loop {
+            let Some(&c) = self.src.get(self.pos) else {
+                return Err(self.err("No end quote for this string.", start, start + 1));
+            };
+            match c {
+                b'"' => {
+                    self.pos += 1;
+                    return Ok(Rc::from(out));
+                }
+                b'\\' => match self.at(self.pos + 1) {
+                    b'"' => {
+                        out.push('"');
+                        self.pos += 2;
+                    }
+                    b'\n' | b'\r' => {
+                        return Err(self.err(
+                            "Unterminated string literal: line break after backslash.",
+                            self.pos,
+                            self.pos + 1,
+                        ))
+                    }
+                    _ if self.pos + 1 >= self.src.len() => {
+                        return Err(self.err("No end quote for this string.", start, start + 1))
+                    }
+                    _ => {
+                        // Keep the pair; the character after the backslash never ends the
+                        // string or starts another escape.
+                        out.push('\\');
+                        self.pos += 1;
+                        let ch = self.text[self.pos..].chars().next().unwrap_or('\u{fffd}');
+                        out.push(ch);
+                        self.pos += ch.len_utf8();
+                    }
+                },
+                _ => {
+                    let ch = self.text[self.pos..].chars().next().unwrap_or('\u{fffd}');
+                    out.push(ch);
+                    self.pos += ch.len_utf8();
+                }
+            }
+        }
+    }
+
+    fn punct(&mut self) -> LResult<&'static str> {
+        let rest = &self.src[self.pos..];
+        if let Some(p) = PUNCT2.iter().find(|p| rest.starts_with(p.as_bytes())) {
+            self.pos += 2;
+            return Ok(p);
+        }
+        if let Some(p) = PUNCT1.iter().find(|p| rest[0] == p.as_bytes()[0]) {
+            self.pos += 1;
+            return Ok(p);
+        }
+        let ch = self.text[self.pos..].chars().next().unwrap_or('\u{fffd}');
+        let msg = format!(
+            "Illegal character in input file, value is {:02x}.",
+            ch as u32
+        );
+        Err(self.err(&msg, self.pos, self.pos + ch.len_utf8()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn kinds(src: &str) -> Vec<TokenKind> {
+        let l = lex(FileId(0), src);
+        assert!(l.error.is_none(), "{:?}", l.error);
+        l.tokens.into_iter().map(|t| t.kind).collect()
+    }
+
+    #[test]
+    fn numbers_in_all_forms() {
+        use TokenKind::Float as F;
+        let k = kinds(".5 5. 1e2 2.5E-1 3 1.e1");
+        assert_eq!(k[..6], [F(0.5), F(5.0), F(100.0), F(0.25), F(3.0), F(10.0)]);
+    }
+
+    #[test]
+    fn period_operator_after_vector() {
+        let k = kinds("<1,2>.x");
+        assert_eq!(k[5], TokenKind::Punct("."));
+        assert_eq!(k[6], TokenKind::Keyword("x"));
+    }
+
+    #[test]
+    fn nested_comments_and_two_char_operators() {
+        let k = kinds("/* a /* b */ c */ a<=b // x\n!=");
+        assert_eq!(k.len(), 5);
+        assert_eq!(k[1], TokenKind::Punct("<="));
+        assert_eq!(k[3], TokenKind::Punct("!="));
+    }
+
+    #[test]
+    fn string_keeps_escapes_but_unquotes() {
+        let k = kinds(r#""a\"b\n" "\\""#);
+        assert_eq!(k[0], TokenKind::Str(Rc::from(r#"a"b\n"#)));
+        assert_eq!(k[1], TokenKind::Str(Rc::from(r#"\\"#)));
+    }
+
+    #[test]
+    fn errors_keep_the_tokens_before_them() {
+        let l = lex(FileId(0), "a 1.2.3 b");
+        assert_eq!(l.tokens.len(), 2);
+        let e = l.error.unwrap();
+        assert!(e.message.contains("additional '.'"));
+        assert_eq!(e.span.unwrap().start, 2);
+        assert!(lex(FileId(0), "/* /* */")
+            .error
+            .unwrap()
+            .message
+            .contains("*/"));
+        assert!(lex(FileId(0), "\"abc").error.is_some());
+    }
+}

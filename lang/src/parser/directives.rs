@@ -1,0 +1,118 @@
+//! The directive dispatcher, and the small directives: `#version`, `#debug`, `#warning`,
+//! `#error`, `#render`, `#statistics`, `#default`.
+
+use super::{PResult, Parser, Value};
+use crate::lexer::TokenKind;
+use crate::source::Span;
+
+/// The highest `#version` accepted, ×100 as POV-Ray compares it.
+const MAX_VERSION: i64 = 370;
+
+impl Parser {
+    /// Carries out the directive whose `#` (at `hash`) was just read.
+    pub(crate) fn directive(&mut self, hash: Span) -> PResult<()> {
+        let t = self.raw()?;
+        let span = Span {
+            start: hash.start,
+            ..t.span
+        };
+        let TokenKind::Keyword(kw) = t.kind else {
+            // POV-Ray ignores a '#' that is not followed by a directive.
+            self.stream.unread();
+            return Ok(());
+        };
+        match kw {
+            "if" => self.dir_if(span),
+            "ifdef" => self.dir_ifdef(span, false),
+            "ifndef" => self.dir_ifdef(span, true),
+            "else" | "elseif" => self.dir_else(span, kw),
+            "end" => self.dir_end(span),
+            "switch" => self.dir_switch(span),
+            "case" | "range" => self.dir_case(span, kw),
+            "break" => self.dir_break(span),
+            "while" => self.dir_while(span),
+            "for" => self.dir_for(span),
+            "declare" => self.dir_declare(false),
+            "local" => self.dir_declare(true),
+            "undef" => self.dir_undef(),
+            "macro" => self.dir_macro(span),
+            "include" => self.dir_include(span),
+            "version" => self.dir_version(span),
+            "debug" => self.dir_message(span, "debug"),
+            "warning" => self.dir_message(span, "warning"),
+            "error" => self.dir_message(span, "error"),
+            "render" | "statistics" => self.dir_message(span, kw),
+            "default" => self.dir_default(span),
+            "fopen" => self.dir_fopen(),
+            "fclose" => self.dir_fclose(),
+            "read" => self.dir_read(),
+            "write" => self.dir_write(),
+            _ => Err(self.error(format!("Unknown directive '#{kw}'."), span)),
+        }
+    }
+
+    /// `#version N;`
+    fn dir_version(&mut self, span: Span) -> PResult<()> {
+        let v = self.parse_float()?;
+        if (v * 100.0 + 0.5).floor() as i64 > MAX_VERSION {
+            let v = super::fileio::format_g(v);
+            return Err(self.error(
+                format!("Your scene file requires POV-Ray version {v} or later!"),
+                span,
+            ));
+        }
+        self.version = (v * 100.0 + 0.5).floor() / 100.0;
+        self.version_set = true;
+        self.eat_punct(";")?;
+        Ok(())
+    }
+
+    /// `#debug`, `#warning`, `#error`, `#render`, `#statistics` followed by a string.
+    fn dir_message(&mut self, span: Span, kind: &str) -> PResult<()> {
+        let text = self.parse_string()?;
+        match kind {
+            "warning" => self.warn(text, span),
+            "error" => {
+                return Err(self.error(format!("Parse halted by #error directive: {text}"), span))
+            }
+            _ => {
+                if kind != "debug" {
+                    self.warn(
+                        format!("#{kind} is not supported; text sent to the debug stream."),
+                        span,
+                    );
+                }
+                if self.echo_debug {
+                    eprint!("{text}");
+                }
+                self.debug_log.push_str(&text);
+            }
+        }
+        Ok(())
+    }
+
+    /// `#default { texture{…} | pigment{…} | normal{…} | finish{…} … }`.
+    fn dir_default(&mut self, span: Span) -> PResult<()> {
+        self.expect_punct("{")?;
+        while !self.eat_punct("}")? {
+            let at = self.peek()?.span;
+            match (self.item_hook)(self)? {
+                Some(Value::Texture(mut layers)) if !layers.is_empty() => {
+                    self.defaults = layers.swap_remove(0);
+                }
+                Some(Value::Pigment(p)) => self.defaults.pigment = p,
+                Some(Value::Finish(f)) => self.defaults.finish = f,
+                Some(Value::Normal(n)) => self.defaults.normal = Some(n),
+                Some(v) => {
+                    let msg = format!("#default cannot take a {}.", v.type_name());
+                    return Err(self.error(msg, at));
+                }
+                None => return Err(self.unexpected("texture, pigment, normal or finish")),
+            }
+            if self.peek()?.kind == TokenKind::Eof {
+                return Err(self.error("No matching } in #default.", span));
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,258 @@
+//! The token source stack: files and macro bodies, each a position in a shared token
+//! vector. `fill` pulls raw tokens, carries out directives and macro calls it meets, and
+//! hands the first ordinary token to `peek`/`next`.
+
+use super::flow::Cond;
+use super::{PResult, Parser};
+use crate::diag::{ChainLink, Diagnostic};
+use crate::lexer::{self, Token, TokenKind};
+use crate::source::{FileId, SourceMap, Span};
+use std::collections::HashMap;
+use std::path::PathBuf;
+use std::rc::Rc;
+use std::time::{Duration, Instant};
+
+pub(crate) enum FrameKind {
+    /// An included (or the main) file; `error` is the lexical error its tokens stop at.
+    File {
+        error: Option<Box<Diagnostic>>,
+    },
+    Macro,
+}
+
+pub(crate) struct Frame {
+    pub tokens: Rc<[Token]>,
+    pub pos: usize,
+    pub end: usize,
+    pub kind: FrameKind,
+    /// How this frame was entered (absent for the main file).
+    pub link: Option<ChainLink>,
+    /// Open `#if`/`#while`/`#for`/`#switch` blocks of this frame, innermost last.
+    pub conds: Vec<Cond>,
+    /// Whether the frame pushed a symbol table that must be popped when it ends.
+    pub own_table: bool,
+}
+
+type Lexed = (FileId, Rc<[Token]>, Option<Box<Diagnostic>>);
+
+pub struct Stream {
+    sources: SourceMap,
+    pub(crate) frames: Vec<Frame>,
+    pub(crate) peeked: Option<Token>,
+    pub(crate) last_span: Span,
+    deadline: Option<(Instant, Duration)>,
+    ticks: u32,
+    cache: HashMap<PathBuf, Lexed>,
+}
+
+impl Stream {
+    pub(crate) fn new(sources: SourceMap, main: FileId, timeout: Option<Duration>) -> Stream {
+        let mut s = Stream {
+            sources,
+            frames: Vec::new(),
+            peeked: None,
+            last_span: Span {
+                file: main,
+                start: 0,
+                end: 0,
+            },
+            deadline: timeout.map(|d| (Instant::now() + d, d)),
+            ticks: 0,
+            cache: HashMap::new(),
+        };
+        let (tokens, error) = s.lex(main);
+        s.push_file(tokens, error, None);
+        s
+    }
+
+    fn lex(&self, id: FileId) -> (Rc<[Token]>, Option<Box<Diagnostic>>) {
+        let l = lexer::lex(id, &self.sources.get(id).text);
+        (l.tokens.into(), l.error)
+    }
+
+    pub(crate) fn sources(&self) -> &SourceMap {
+        &self.sources
+    }
+    pub(crate) fn into_sources(self) -> SourceMap {
+        self.sources
+    }
+
+    /// Loads the tokens of a file found at `path`, named `name` in messages; a file read
+    /// again with the same text (an include in a loop) is not lexed again.
+    pub(crate) fn load(&mut self, name: String, path: PathBuf, text: String) -> Lexed {
+        if let Some(l) = self.cache.get(&path) {
+            if self.sources.get(l.0).text == text {
+                return l.clone();
+            }
+        }
+        let id = self
+            .sources
+            .add(crate::source::SourceFile::new(name, path.clone(), text));
+        let (tokens, error) = self.lex(id);
+        let entry = (id, tokens, error);
+        self.cache.insert(path, entry.clone());
+        entry
+    }
+
+    pub(crate) fn push_file(
+        &mut self,
+        tokens: Rc<[Token]>,
+        error: Option<Box<Diagnostic>>,
+        link: Option<ChainLink>,
+    ) {
+        let end = tokens.len() - 1; // the Eof token is not part of the body
+        let own_table = link.is_some();
+        let kind = FrameKind::File { error };
+        self.frames.push(Frame {
+            tokens,
+            pos: 0,
+            end,
+            kind,
+            link,
+            conds: Vec::new(),
+            own_table,
+        });
+    }
+
+    /// Nested include files currently open (the main file not counted).
+    pub(crate) fn include_depth(&self) -> usize {
+        let files = self
+            .frames
+            .iter()
+            .filter(|f| matches!(f.kind, FrameKind::File { .. }));
+        files.count() - 1
+    }
+    pub(crate) fn macro_depth(&self) -> usize {
+        self.frames
+            .iter()
+            .filter(|f| matches!(f.kind, FrameKind::Macro))
+            .count()
+    }
+
+    pub(crate) fn top(&mut self) -> &mut Frame {
+        self.frames
+            .last_mut()
+            .expect("the main file frame is never popped")
+    }
+
+    /// The include and macro chain, innermost first.
+    pub(crate) fn chain(&self) -> Vec<ChainLink> {
+        self.frames
+            .iter()
+            .rev()
+            .filter_map(|f| f.link.clone())
+            .collect()
+    }
+
+    /// The next raw token without consuming it or carrying out anything (used to tell a
+    /// lone identifier argument from an expression, and for optional `;`, `[`, `{`).
+    pub(crate) fn raw_peek(&self) -> Option<&Token> {
+        // Exhausted frames are skipped: they end before their next token.
+        let f = self.frames.iter().rev().find(|f| f.pos < f.end)?;
+        f.tokens.get(f.pos)
+    }
+
+    /// Steps the top frame back over the raw token just read (it must come from that frame).
+    pub(crate) fn unread(&mut self) {
+        let f = self.top();
+        f.pos = f.pos.saturating_sub(1);
+    }
+
+    /// Whether the next token is the punctuation `p`, judged without carrying out a
+    /// directive that may follow (the peeked token if there is one, else the raw one).
+    pub(crate) fn next_is_punct(&self, p: &'static str) -> bool {
+        let t = self.peeked.as_ref().or_else(|| self.raw_peek());
+        t.is_some_and(|t| t.kind == TokenKind::Punct(p))
+    }
+
+    /// Counts work and fails once the parse timeout has passed.
+    fn tick(&mut self) -> Result<(), String> {
+        self.ticks = self.ticks.wrapping_add(1);
+        if self.ticks.is_multiple_of(1024) {
+            if let Some((deadline, d)) = self.deadline {
+                if Instant::now() > deadline {
+                    return Err(format!("Parse timeout: parsing took longer than {d:?}."));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The next raw token of the top frame, or `None` when that frame is exhausted.
+    fn take_raw(&mut self) -> Option<Token> {
+        let f = self.top();
+        if f.pos < f.end {
+            f.pos += 1;
+            Some(f.tokens[f.pos - 1].clone())
+        } else {
+            None
+        }
+    }
+}
+
+impl Parser {
+    /// The next raw token (no directive processing), leaving exhausted frames as it goes.
+    /// At the end of the main file it returns `Eof` without consuming it.
+    pub(crate) fn raw(&mut self) -> PResult<Token> {
+        loop {
+            if let Err(m) = self.stream.tick() {
+                let at = self.stream.last_span;
+                return Err(self.error(m, at));
+            }
+            if let Some(t) = self.stream.take_raw() {
+                return Ok(t);
+            }
+            if let Some(eof) = self.end_frame()? {
+                return Ok(eof);
+            }
+        }
+    }
+
+    /// Leaves the exhausted top frame; `Some(Eof)` when it is the main file.
+    fn end_frame(&mut self) -> PResult<Option<Token>> {
+        let f = self.stream.top();
+        let eof = f.tokens[f.end].clone();
+        if let FrameKind::File { error: Some(e) } = &mut f.kind {
+            let mut e = e.clone();
+            e.chain = self.stream.chain();
+            return Err(e);
+        }
+        if let Some(c) = self.stream.top().conds.last() {
+            let span = c.span();
+            let what = c.name();
+            return Err(self.error(format!("No matching #end for this #{what}."), span));
+        }
+        if self.stream.frames.len() == 1 {
+            return Ok(Some(eof));
+        }
+        self.pop_frame();
+        Ok(None)
+    }
+
+    /// Drops the top frame and its symbol table.
+    pub(crate) fn pop_frame(&mut self) {
+        if let Some(f) = self.stream.frames.pop() {
+            if f.own_table {
+                self.symbols.pop();
+            }
+        }
+    }
+
+    /// The first ordinary token after carrying out directives and macro calls.
+    pub(crate) fn fill(&mut self) -> PResult<Token> {
+        loop {
+            if let Some(t) = self.stream.peeked.take() {
+                return Ok(t);
+            }
+            let t = self.raw()?;
+            match &t.kind {
+                TokenKind::Punct("#") => self.directive(t.span)?,
+                TokenKind::Ident(name) => match self.symbols.get_macro(name) {
+                    Some(m) => self.invoke_macro(m, t.span)?,
+                    None => return Ok(t),
+                },
+                _ => return Ok(t),
+            }
+        }
+    }
+}

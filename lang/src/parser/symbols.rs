@@ -1,0 +1,206 @@
+//! Symbol tables with POV-Ray's scoping (brief §10.3): table 0 is global, every macro call
+//! and every included file pushes a table, lookups search from the innermost table out.
+//! Macro parameters passed by reference are `Entry::Ref`s to the caller's entry.
+
+use super::value::Value;
+use crate::lexer::Token;
+use std::collections::HashMap;
+use std::rc::Rc;
+
+/// A recorded `#macro`: its parameters and the token range of its body.
+#[derive(Debug)]
+pub struct Macro {
+    pub name: Rc<str>,
+    pub params: Vec<Rc<str>>,
+    pub tokens: Rc<[Token]>,
+    /// Body tokens are `tokens[start..end]` (the closing `#end` excluded).
+    pub start: usize,
+    pub end: usize,
+}
+
+// Entries live in hash maps and are rarely moved; boxing values would cost a pointer chase
+// on every lookup.
+#[allow(clippy::large_enum_variant)]
+#[derive(Debug)]
+pub enum Entry {
+    Value(Value),
+    Macro(Rc<Macro>),
+    /// A by-reference macro parameter: the entry `name` in table `table`.
+    Ref {
+        table: usize,
+        name: Rc<str>,
+    },
+}
+
+#[derive(Debug)]
+pub struct Symbols {
+    tables: Vec<HashMap<Rc<str>, Entry>>,
+}
+
+impl Default for Symbols {
+    fn default() -> Self {
+        Symbols {
+            tables: vec![HashMap::new()],
+        }
+    }
+}
+
+impl Symbols {
+    pub fn push(&mut self) {
+        self.tables.push(HashMap::new());
+    }
+    pub fn pop(&mut self) {
+        if self.tables.len() > 1 {
+            self.tables.pop();
+        }
+    }
+    /// The index of the innermost table.
+    pub fn top(&self) -> usize {
+        self.tables.len() - 1
+    }
+
+    /// Where `name` lives after following references: `(table, name)`.
+    pub fn locate(&self, name: &str) -> Option<(usize, Rc<str>)> {
+        self.locate_below(self.tables.len(), name)
+    }
+
+    /// `locate` ignoring tables from `limit` on.
+    fn locate_below(&self, limit: usize, name: &str) -> Option<(usize, Rc<str>)> {
+        let t = (0..limit.min(self.tables.len()))
+            .rev()
+            .find(|&t| self.tables[t].contains_key(name))?;
+        let (key, _) = self.tables[t].get_key_value(name)?;
+        self.resolve(t, key.clone())
+    }
+
+    fn resolve(&self, mut table: usize, mut name: Rc<str>) -> Option<(usize, Rc<str>)> {
+        // Each reference points to a strictly outer table, so this terminates.
+        loop {
+            match self.tables.get(table)?.get(&name)? {
+                Entry::Ref { table: t, name: n } if *t < table => {
+                    table = *t;
+                    name = n.clone();
+                }
+                Entry::Ref { .. } => return None,
+                _ => return Some((table, name)),
+            }
+        }
+    }
+
+    pub fn entry(&self, name: &str) -> Option<&Entry> {
+        let (t, n) = self.locate(name)?;
+        self.tables[t].get(&n)
+    }
+    pub fn get(&self, name: &str) -> Option<&Value> {
+        match self.entry(name)? {
+            Entry::Value(v) => Some(v),
+            _ => None,
+        }
+    }
+    /// The value `name` has as seen from table `depth` (tables above it ignored).
+    pub fn get_mut_at(&mut self, depth: usize, name: &str) -> Option<&mut Value> {
+        let (t, n) = self.locate_below(depth + 1, name)?;
+        match self.tables[t].get_mut(&n)? {
+            Entry::Value(v) => Some(v),
+            _ => None,
+        }
+    }
+    pub fn get_macro(&self, name: &str) -> Option<Rc<Macro>> {
+        match self.entry(name)? {
+            Entry::Macro(m) => Some(m.clone()),
+            _ => None,
+        }
+    }
+
+    /// `#declare`: updates the innermost visible entry, else creates a global one.
+    pub fn declare(&mut self, name: Rc<str>, entry: Entry) {
+        self.declare_at(self.top(), name, entry);
+    }
+
+    /// `#declare` as seen from table `depth`: a declaration whose value came from a macro
+    /// call must not land in that call's table, which is still open when the value ends.
+    pub fn declare_at(&mut self, depth: usize, name: Rc<str>, entry: Entry) {
+        let (t, n) = self.locate_below(depth + 1, &name).unwrap_or((0, name));
+        self.tables[t].insert(n, entry);
+    }
+
+    /// `#local`: creates or updates the entry in the innermost table (writing through a
+    /// by-reference parameter).
+    pub fn local(&mut self, name: Rc<str>, entry: Entry) {
+        self.local_at(self.top(), name, entry);
+    }
+
+    /// `#local` into table `depth` (see `declare_at`).
+    pub fn local_at(&mut self, depth: usize, name: Rc<str>, entry: Entry) {
+        let depth = depth.min(self.top());
+        let (t, n) = self.resolve(depth, name.clone()).unwrap_or((depth, name));
+        self.tables[t].insert(n, entry);
+    }
+
+    /// Binds a macro parameter in the innermost table without writing through.
+    pub fn bind(&mut self, name: Rc<str>, entry: Entry) {
+        let top = self.top();
+        self.tables[top].insert(name, entry);
+    }
+
+    /// `#undef`: removes the innermost entry called `name`; false when there is none.
+    pub fn undef(&mut self, name: &str) -> bool {
+        let tables = self.tables.iter_mut().rev();
+        tables.into_iter().any(|t| t.remove(name).is_some())
+    }
+
+    /// Every visible name, for "did you mean" suggestions.
+    pub fn names(&self) -> impl Iterator<Item = &str> {
+        self.tables.iter().flat_map(|t| t.keys().map(|k| &**k))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn f(v: f64) -> Entry {
+        Entry::Value(Value::Float(v))
+    }
+    fn val(s: &Symbols, n: &str) -> f64 {
+        match s.get(n) {
+            Some(Value::Float(v)) => *v,
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn declare_updates_innermost_existing_entry() {
+        let mut s = Symbols::default();
+        s.declare("X".into(), f(1.0));
+        s.push();
+        s.local("X".into(), f(2.0));
+        s.declare("X".into(), f(3.0));
+        assert_eq!(val(&s, "X"), 3.0);
+        s.declare("Y".into(), f(4.0));
+        s.pop();
+        assert_eq!(val(&s, "X"), 1.0);
+        assert_eq!(val(&s, "Y"), 4.0);
+    }
+
+    #[test]
+    fn references_write_through() {
+        let mut s = Symbols::default();
+        s.declare("Q".into(), f(1.0));
+        s.push();
+        s.bind(
+            "P".into(),
+            Entry::Ref {
+                table: 0,
+                name: "Q".into(),
+            },
+        );
+        s.declare("P".into(), f(2.0));
+        assert_eq!(val(&s, "P"), 2.0);
+        s.local("P".into(), f(5.0));
+        s.pop();
+        assert_eq!(val(&s, "Q"), 5.0);
+        assert!(s.undef("Q"));
+        assert!(s.get("Q").is_none());
+    }
+}

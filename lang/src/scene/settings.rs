@@ -1,0 +1,182 @@
+//! Scene-wide statements: `global_settings { … }`, `background { colour }` and
+//! `sky_sphere { … }`.
+
+use super::texture::pigment::parse_pigment;
+use super::tokens::{
+    allow_bool, close, open, parse_int, parse_rgb, peek_keyword, skip_block_with_warning,
+};
+use super::transform::parse_transform_item;
+use crate::ast::{Colour, GlobalSettings, Pigment, SkySphere};
+use crate::math::Transform;
+use crate::parser::{PResult, Parser};
+use crate::source::Span;
+
+const MAX_TRACE_LEVEL_LIMIT: i64 = 256;
+
+#[rustfmt::skip]
+const SETTINGS: &[&str] = &[
+    "assumed_gamma", "max_trace_level", "adc_bailout", "ambient_light", "irid_wavelength",
+    "noise_generator", "number_of_waves", "max_intersections", "hf_gray_16", "mm_per_unit",
+    "charset", "radiosity", "photons", "subsurface",
+];
+
+/// Parses `global_settings { … }` into `g`; the keyword is consumed. `gamma_seen` tracks
+/// `assumed_gamma` across several `global_settings` statements.
+pub fn parse_global_settings(
+    p: &mut Parser,
+    g: &mut GlobalSettings,
+    gamma_seen: &mut bool,
+) -> PResult<()> {
+    open(p, "global_settings")?;
+    while let Some(kw) = peek_keyword(p)? {
+        if !SETTINGS.contains(&kw) {
+            break;
+        }
+        let span = p.next()?.span;
+        if kw == "assumed_gamma" {
+            let gamma = parse_gamma(p, span)?;
+            if *gamma_seen {
+                p.warn("New instance of assumed_gamma ignored", span);
+            } else {
+                *gamma_seen = true;
+                g.assumed_gamma = gamma;
+            }
+        } else {
+            parse_setting(p, g, kw, span)?;
+        }
+    }
+    close(p, "global_settings")
+}
+
+/// One setting other than `assumed_gamma` (keyword consumed).
+fn parse_setting(p: &mut Parser, g: &mut GlobalSettings, kw: &str, span: Span) -> PResult<()> {
+    match kw {
+        "max_trace_level" => g.max_trace_level = parse_max_trace_level(p, span)?,
+        "adc_bailout" => g.adc_bailout = p.parse_float()?,
+        "ambient_light" => g.ambient_light = parse_rgb(p)?,
+        "irid_wavelength" => g.irid_wavelength = parse_rgb(p)?,
+        "noise_generator" => {
+            let n = parse_int(p)?;
+            if !(1..=3).contains(&n) {
+                let msg = "Value for noise_generator in global_settings must be 1, 2, or 3.";
+                return Err(p.error(msg, span));
+            }
+            g.noise_generator = n as u32;
+        }
+        "number_of_waves" => {
+            let n = parse_int(p)?;
+            if n <= 0 {
+                let msg = "Illegal Value: number_of_waves must be greater than 0. Changed to 1.";
+                p.warn(msg, span);
+            }
+            g.number_of_waves = n.clamp(1, u32::MAX as i64) as u32;
+        }
+        "max_intersections" => {
+            p.parse_float()?;
+            if p.language_version() >= 3.7 {
+                let msg = "'max_intersections' is no longer needed and has no effect in \
+                           POV-Ray 3.7 or later.";
+                p.warn(msg, span);
+            }
+        }
+        "hf_gray_16" | "mm_per_unit" => {
+            if kw == "hf_gray_16" {
+                allow_bool(p)?;
+            } else {
+                p.parse_float()?;
+            }
+            p.warn(format!("'{kw}' is not supported yet; ignored."), span);
+        }
+        "charset" => {
+            p.next()?;
+        }
+        "radiosity" => {
+            g.radiosity = true;
+            skip_block_with_warning(p, kw, span)?;
+        }
+        _ => skip_block_with_warning(p, kw, span)?,
+    }
+    Ok(())
+}
+
+/// `assumed_gamma G` or `assumed_gamma srgb`.
+fn parse_gamma(p: &mut Parser, span: Span) -> PResult<Option<f64>> {
+    if p.eat_keyword("srgb")? {
+        p.warn(
+            "'assumed_gamma srgb' is not supported yet; using 2.2.",
+            span,
+        );
+        return Ok(Some(2.2));
+    }
+    let g = p.parse_float()?;
+    if g <= 0.0 {
+        return Err(p.error("gamma value must be positive.", span));
+    }
+    if g < 1.0 {
+        let msg = format!(
+            "Suspicious value {g} specified for gamma. Did you mean {}?",
+            1.0 / g
+        );
+        p.warn(msg, span);
+    }
+    Ok(Some(g))
+}
+
+fn parse_max_trace_level(p: &mut Parser, span: Span) -> PResult<u32> {
+    let level = parse_int(p)?.max(1);
+    if level > MAX_TRACE_LEVEL_LIMIT {
+        p.warn(
+            format!(
+                "Maximum max_trace_level is {MAX_TRACE_LEVEL_LIMIT} but {level} was specified. \
+                 Going to use max_trace_level {MAX_TRACE_LEVEL_LIMIT}."
+            ),
+            span,
+        );
+        return Ok(MAX_TRACE_LEVEL_LIMIT as u32);
+    }
+    Ok(level as u32)
+}
+
+/// `background { colour }`, kept as written (the renderer applies the 3.7 premultiply).
+pub fn parse_background(p: &mut Parser) -> PResult<Colour> {
+    open(p, "background")?;
+    let c = p.parse_colour()?;
+    close(p, "background")?;
+    Ok(c)
+}
+
+/// `sky_sphere { pigment {…}… [emission C] [transforms] }` (keyword consumed). `None` for a
+/// `sky_sphere { Ident }`, which the interpreter cannot hold yet (skipped with a warning).
+pub fn parse_sky_sphere(p: &mut Parser, span: Span) -> PResult<Option<SkySphere>> {
+    open(p, "sky_sphere")?;
+    if matches!(p.peek()?.kind, crate::parser::TokenKind::Ident(_)) {
+        p.warn(
+            "Declared sky_sphere identifiers are not supported yet; ignored.",
+            span,
+        );
+        super::tokens::skip_to_close(p, "sky_sphere")?;
+        return Ok(None);
+    }
+    let mut sky = SkySphere {
+        pigments: Vec::new(),
+        emission: Colour::WHITE,
+        transform: Transform::IDENTITY,
+    };
+    loop {
+        if let Some(t) = parse_transform_item(p)? {
+            sky.transform = sky.transform.then(&t);
+        } else if p.eat_keyword("pigment")? {
+            let pg = parse_pigment(p, Pigment::solid(Colour::BLACK))?;
+            sky.pigments.push(pg);
+        } else if p.eat_keyword("emission")? {
+            sky.emission = parse_rgb(p)?;
+        } else {
+            break;
+        }
+    }
+    close(p, "sky_sphere")?;
+    if sky.pigments.is_empty() {
+        return Err(p.error("Empty sky_sphere statement.", span));
+    }
+    Ok(Some(sky))
+}

@@ -1,0 +1,333 @@
+//! Surface and volume appearance: `texture { … }` (plain and layered), `material`,
+//! `interior`, and the default texture every statement starts from. Pigments and normals
+//! live in `pigment`, finishes in `finish`.
+
+pub(super) mod finish;
+pub(super) mod pigment;
+
+use super::tokens::{
+    close, eat_ident, eat_keyword_before_directives, open, peek_keyword, skip_to_close,
+};
+use super::transform::parse_transform_item;
+use crate::ast::{Interior, Object, Shape, Texture};
+use crate::math::Transform;
+use crate::parser::{PResult, Parser, Value};
+use crate::source::Span;
+
+/// The texture every `texture {}` (and every untextured object) starts from: the
+/// interpreter's current `#default` texture.
+pub fn default_texture(p: &Parser) -> Texture {
+    p.defaults.clone()
+}
+
+/// Applies `t` to every layer's pattern transforms (`Transform_Textures`). Pigments inside
+/// lists and maps are looked up at their parent's texture-space point, so they keep theirs.
+pub fn transform_textures(layers: &mut [Texture], t: &Transform) {
+    for layer in layers {
+        layer.pigment.transform = layer.pigment.transform.then(t);
+        if let Some(n) = &mut layer.normal {
+            n.transform = n.transform.then(t);
+        }
+    }
+}
+
+/// `Link_Textures`: `new` (top first) goes on top of `old`.
+pub fn link_textures(old: &mut Vec<Texture>, mut new: Vec<Texture>) {
+    new.append(old);
+    *old = new;
+}
+
+/// `texture { … }` (the keyword consumed): the layers it defines, top first.
+pub fn parse_texture(p: &mut Parser) -> PResult<Vec<Texture>> {
+    open(p, "texture")?;
+    let (mut layers, mut modified) = match eat_ident(p, as_texture)? {
+        Some(t) => (t, true),
+        None => (vec![default_texture(p)], false),
+    };
+    modified |= parse_pnf_idents(p, &mut layers[0])?;
+    while parse_texture_item(p, &mut layers)? {
+        modified = true;
+    }
+    if let (false, Some(kw)) = (modified, peek_keyword(p)?) {
+        // A patterned texture (`texture { checker texture{…} texture{…} }`, tiles,
+        // material_map): not modelled yet, so the default texture stands in for it.
+        let span = p.next()?.span;
+        p.warn(
+            format!("Patterned textures ('{kw}') are not supported yet; ignored."),
+            span,
+        );
+        skip_to_close(p, "texture")?;
+        return Ok(layers);
+    }
+    close(p, "texture")?;
+    Ok(layers)
+}
+
+fn as_texture(v: &Value) -> Option<Vec<Texture>> {
+    match v {
+        Value::Texture(t) if !t.is_empty() => Some(t.clone()),
+        _ => None,
+    }
+}
+
+/// `texture { PigmentIdent NormalIdent FinishIdent … }`, the old shorthand.
+fn parse_pnf_idents(p: &mut Parser, layer: &mut Texture) -> PResult<bool> {
+    let mut any = false;
+    loop {
+        let Some(v) = eat_ident(p, |v| match v {
+            Value::Pigment(_) | Value::Normal(_) | Value::Finish(_) => Some(v.clone()),
+            _ => None,
+        })?
+        else {
+            return Ok(any);
+        };
+        match v {
+            Value::Pigment(pg) => layer.pigment = pg,
+            Value::Normal(n) => layer.normal = Some(n),
+            Value::Finish(f) => layer.finish = f,
+            _ => {}
+        }
+        any = true;
+    }
+}
+
+/// `pigment`, `normal`, `finish` or a transform inside `texture {}`; they modify the top
+/// layer, transforms move every layer.
+fn parse_texture_item(p: &mut Parser, layers: &mut [Texture]) -> PResult<bool> {
+    if let Some(t) = parse_transform_item(p)? {
+        transform_textures(layers, &t);
+        return Ok(true);
+    }
+    if p.eat_keyword("no_bump_scale")? {
+        return Ok(true);
+    }
+    parse_pnf_block(p, &mut layers[0])
+}
+
+/// `pigment {…}`, `normal {…}` or `finish {…}` modifying `layer`, if one is next.
+pub fn parse_pnf_block(p: &mut Parser, layer: &mut Texture) -> PResult<bool> {
+    match peek_keyword(p)? {
+        Some("pigment") => {
+            p.next()?;
+            layer.pigment = pigment::parse_pigment(p, layer.pigment.clone())?;
+        }
+        Some("normal") => {
+            p.next()?;
+            let base = layer.normal.clone().or_else(|| default_texture(p).normal);
+            layer.normal = pigment::parse_normal(p, base)?;
+        }
+        Some("finish") => {
+            p.next()?;
+            finish::parse_finish(p, &mut layer.finish)?;
+        }
+        _ => return Ok(false),
+    }
+    Ok(true)
+}
+
+/// `interior { [Ident] … }` (the keyword consumed), modifying `interior`.
+pub fn parse_interior(p: &mut Parser, interior: &mut Interior) -> PResult<()> {
+    open(p, "interior")?;
+    if let Some(i) = eat_ident(p, |v| match v {
+        Value::Interior(i) => Some(*i),
+        _ => None,
+    })? {
+        *interior = i;
+    }
+    while let Some(kw) = peek_keyword(p)? {
+        let span = p.peek()?.span;
+        match kw {
+            "ior" | "dispersion" | "caustics" | "fade_distance" | "fade_power" | "refraction"
+            | "dispersion_samples" => {
+                p.next()?;
+                let v = p.parse_float()?;
+                set_interior_float(p, interior, kw, v, span)?;
+            }
+            "fade_colour" | "fade_color" => {
+                p.next()?;
+                interior.fade_colour = super::tokens::parse_rgb(p)?;
+            }
+            "media" => {
+                p.next()?;
+                super::tokens::skip_block_with_warning(p, kw, span)?;
+            }
+            _ => break,
+        }
+    }
+    close(p, "interior")
+}
+
+fn set_interior_float(
+    p: &mut Parser,
+    interior: &mut Interior,
+    kw: &str,
+    v: f64,
+    span: crate::source::Span,
+) -> PResult<()> {
+    match kw {
+        "ior" => interior.ior = v,
+        "dispersion" => interior.dispersion = v,
+        "caustics" => interior.caustics = v,
+        "fade_distance" => interior.fade_distance = v,
+        "fade_power" => interior.fade_power = v,
+        "refraction" => {
+            p.warn(
+                "Refraction value unnecessary to turn on refraction. To attenuate, the fade_power \
+                 and fade_distance keywords should be specified in 'interior{...}' statement.",
+                span,
+            );
+            interior.refraction = v;
+        }
+        _ => {
+            if v < 2.0 {
+                return Err(p.error("Dispersion samples minimum is 2.", span));
+            }
+            interior.dispersion_samples = v as u32;
+        }
+    }
+    Ok(())
+}
+
+/// What `material { … }` acts on: an object's textures and interior.
+pub struct MaterialTarget<'a> {
+    pub texture: &'a mut Vec<Texture>,
+    pub interior_texture: &'a mut Option<Vec<Texture>>,
+    pub interior: &'a mut Interior,
+}
+
+/// The keyword marking a declared material carried in a `Value::Object`.
+pub const MATERIAL_CARRIER: &str = "material";
+
+/// A declared `material`: the interpreter has no material value yet, so it travels as an
+/// object identifier whose shape is `Unsupported { keyword: "material" }` and whose
+/// textures and interior are the material's. Only `material { Ident }` accepts it.
+pub fn material_value(m: Object) -> Value {
+    Value::Object(Box::new(m))
+}
+
+/// The material carried by `v`, if it is one (see [`material_value`]).
+pub fn as_material(v: &Value) -> Option<Object> {
+    match v {
+        Value::Object(o) if is_material_carrier(o) => Some((**o).clone()),
+        _ => None,
+    }
+}
+
+pub fn is_material_carrier(o: &Object) -> bool {
+    matches!(&o.shape, Shape::Unsupported { keyword } if keyword == MATERIAL_CARRIER)
+}
+
+/// `material { [Ident] texture{…} interior_texture{…} interior{…} transforms }` (keyword
+/// consumed).
+pub fn parse_material(p: &mut Parser, m: MaterialTarget) -> PResult<()> {
+    open(p, "material")?;
+    if let Some(id) = eat_ident(p, as_material)? {
+        link_textures(m.texture, id.texture);
+        if let Some(it) = id.interior_texture {
+            link_textures(m.interior_texture.get_or_insert_with(Vec::new), it);
+        }
+        *m.interior = id.interior;
+    }
+    loop {
+        if let Some(t) = parse_transform_item(p)? {
+            transform_textures(m.texture, &t);
+            continue;
+        }
+        match peek_keyword(p)? {
+            Some("texture") => {
+                p.next()?;
+                let layers = parse_texture(p)?;
+                link_textures(m.texture, layers);
+            }
+            Some("interior_texture") => {
+                p.next()?;
+                let layers = parse_texture(p)?;
+                link_textures(m.interior_texture.get_or_insert_with(Vec::new), layers);
+            }
+            Some("interior") => {
+                p.next()?;
+                parse_interior(p, m.interior)?;
+            }
+            _ => break,
+        }
+    }
+    close(p, "material")
+}
+
+/// `#declare M = material { … }` (keyword consumed).
+pub fn parse_declared_material(p: &mut Parser, span: Span) -> PResult<Value> {
+    let mut m = super::objects::new_object(
+        Shape::Unsupported {
+            keyword: MATERIAL_CARRIER.to_string(),
+        },
+        span,
+    );
+    let target = MaterialTarget {
+        texture: &mut m.texture,
+        interior_texture: &mut m.interior_texture,
+        interior: &mut m.interior,
+    };
+    parse_material(p, target)?;
+    Ok(material_value(m))
+}
+
+/// A layered texture for `#declare T = texture{…} texture{…}` (keyword consumed): each
+/// further `texture` goes on top.
+pub fn parse_declared_texture(p: &mut Parser) -> PResult<Vec<Texture>> {
+    let mut layers = parse_texture(p)?;
+    while eat_keyword_before_directives(p, "texture")? {
+        let top = parse_texture(p)?;
+        link_textures(&mut layers, top);
+    }
+    Ok(layers)
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::ast::{Pattern, Texture};
+
+    fn layers(src: &str) -> Vec<Texture> {
+        super::super::test_scene(src).objects[0].texture.clone()
+    }
+
+    fn colours(t: &[Texture]) -> Vec<(f64, f64, f64)> {
+        t.iter()
+            .map(|l| match &l.pigment.pattern {
+                Pattern::Solid(c) => (c.r, c.g, c.b),
+                _ => panic!("not solid"),
+            })
+            .collect()
+    }
+
+    #[test]
+    fn declared_layers_stop_before_the_next_directive() {
+        let t = layers(
+            "#declare T = texture { pigment { rgb 1 } } texture { pigment { rgb x } }\n\
+             #declare U = texture { T }\n\
+             sphere { 0, 1 texture { U } texture { pigment { rgb y } } }",
+        );
+        assert_eq!(
+            colours(&t),
+            [(0.0, 1.0, 0.0), (1.0, 0.0, 0.0), (1.0, 1.0, 1.0)]
+        );
+    }
+
+    #[test]
+    fn object_pigment_and_finish_modify_the_top_layer() {
+        let t = layers("sphere { 0, 1 texture { pigment { rgb x } } finish { phong 1 } }");
+        assert_eq!(t.len(), 1);
+        assert_eq!(t[0].finish.phong, 1.0);
+        let t = layers("#default { pigment { rgb z } }\nsphere { 0, 1 finish { phong 1 } }");
+        assert_eq!(colours(&t), [(0.0, 0.0, 1.0)]);
+    }
+
+    #[test]
+    fn material_links_textures_and_sets_the_interior() {
+        let s = super::super::test_scene(
+            "#declare M = material { texture { pigment { rgb x } } interior { ior 1.5 } }\n\
+             sphere { 0, 1 material { M } }",
+        );
+        assert_eq!(colours(&s.objects[0].texture), [(1.0, 0.0, 0.0)]);
+        assert_eq!(s.objects[0].interior.ior, 1.5);
+    }
+}

@@ -1,0 +1,317 @@
+//! Token-level helpers shared by every statement of the scene grammar: braces with
+//! POV-Ray's error texts, optional floats and commas, peeking at keywords and identifiers,
+//! and skipping blocks the grammar parses but does not model.
+
+use crate::parser::{PResult, Parser, TokenKind, Value};
+use crate::source::Span;
+use std::cell::Cell;
+
+/// How deeply scene items (objects in CSG, pigments in maps, transform blocks) may nest
+/// before parsing stops with an error instead of exhausting the stack.
+pub const MAX_NESTING: u32 = 2000;
+
+thread_local! {
+    static NESTING: Cell<u32> = const { Cell::new(0) };
+}
+
+/// Held while a nestable item is being parsed; counts the nesting depth on this thread.
+pub struct NestGuard(());
+
+impl NestGuard {
+    pub fn enter(p: &mut Parser) -> PResult<NestGuard> {
+        let depth = NESTING.with(|n| n.get());
+        if depth >= MAX_NESTING {
+            let span = p.peek()?.span;
+            return Err(p.error("Scene items are nested too deeply.", span));
+        }
+        NESTING.with(|n| n.set(depth + 1));
+        Ok(NestGuard(()))
+    }
+}
+
+impl Drop for NestGuard {
+    fn drop(&mut self) {
+        NESTING.with(|n| n.set(n.get().saturating_sub(1)));
+    }
+}
+
+/// Keywords that start a colour (POV-Ray's `CASE_COLOUR`).
+const COLOUR_KEYWORDS: &[&str] = &[
+    "color", "colour", "rgb", "rgbf", "rgbt", "rgbft", "srgb", "srgbf", "srgbt", "srgbft", "red",
+    "green", "blue", "filter", "transmit",
+];
+
+/// Keywords that start a float expression (POV-Ray's `CASE_FLOAT`): constants and functions.
+#[rustfmt::skip]
+const FLOAT_KEYWORDS: &[&str] = &[
+    "abs", "acos", "acosh", "asc", "asin", "asinh", "atan", "atan2", "atanh", "bitwise_and",
+    "bitwise_or", "bitwise_xor", "ceil", "clock", "clock_delta", "clock_on", "cos", "cosh",
+    "defined", "degrees", "dimension_size", "dimensions", "div", "exp", "false", "file_exists",
+    "final_clock", "final_frame", "floor", "frame_number", "image_height", "image_width",
+    "initial_clock", "initial_frame", "inside", "int", "ln", "log", "max", "min", "mod", "no",
+    "now", "off", "on", "pi", "pow", "radians", "rand", "seed", "select", "sin", "sinh", "sqr",
+    "sqrt", "strcmp", "strlen", "tan", "tanh", "true", "val", "vdot", "version", "vlength",
+    "yes",
+];
+
+/// Keywords that start a vector expression (`x`, `vcross(…)`, …).
+#[rustfmt::skip]
+const VECTOR_KEYWORDS: &[&str] = &[
+    "x", "y", "z", "t", "u", "v", "vaxis_rotate", "vcross", "vnormalize", "vrotate",
+    "vturbulence", "min_extent", "max_extent", "trace",
+];
+
+/// The next token's keyword, if it is one.
+pub fn peek_keyword(p: &mut Parser) -> PResult<Option<&'static str>> {
+    Ok(match p.peek()?.kind {
+        TokenKind::Keyword(k) => Some(k),
+        _ => None,
+    })
+}
+
+/// Consumes the keyword `kw` only if it is the very next raw token, without carrying out a
+/// directive that may come first. Used for the optional continuation of a declared item
+/// (`#declare T = texture{…} texture{…}`), where POV-Ray too leaves a following `#declare`
+/// for after the current one is stored.
+pub fn eat_keyword_before_directives(p: &mut Parser, kw: &str) -> PResult<bool> {
+    let next_is_kw = match &p.stream.peeked {
+        Some(t) => t.kind == TokenKind::Keyword(kw_static(kw)),
+        None => p
+            .stream
+            .raw_peek()
+            .is_some_and(|t| matches!(t.kind, TokenKind::Keyword(k) if k == kw)),
+    };
+    if next_is_kw {
+        p.next()?;
+    }
+    Ok(next_is_kw)
+}
+
+fn kw_static(kw: &str) -> &'static str {
+    crate::lexer::reserved::lookup(kw).unwrap_or("")
+}
+
+fn ident_sample<'a>(p: &'a Parser, name: &str) -> Option<&'a Value> {
+    match p.ident_value(name)? {
+        Value::Array(a) => a.items.iter().flatten().next(),
+        v => Some(v),
+    }
+}
+
+/// Consumes the next identifier (with its array subscripts) when its value is one `pick`
+/// accepts, and returns what `pick` made of it. For an array the decision is taken on a
+/// sample element, since POV-Ray arrays hold one type.
+pub fn eat_ident<T>(p: &mut Parser, pick: impl Fn(&Value) -> Option<T>) -> PResult<Option<T>> {
+    let name = match &p.peek()?.kind {
+        TokenKind::Ident(n) => n.clone(),
+        _ => return Ok(None),
+    };
+    let picked = match p.ident_value(&name) {
+        Some(Value::Array(_)) => {
+            if ident_sample(p, &name).and_then(&pick).is_none() {
+                return Ok(None);
+            }
+            None
+        }
+        Some(v) => match pick(v) {
+            Some(t) => Some(t),
+            None => return Ok(None),
+        },
+        None => return Ok(None),
+    };
+    if let Some(t) = picked {
+        p.next()?;
+        return Ok(Some(t));
+    }
+    let span = p.peek()?.span;
+    let value = p.take_ident_value()?;
+    match pick(&value) {
+        Some(t) => Ok(Some(t)),
+        None => Err(p.error(format!("Unexpected {} here.", value.type_name()), span)),
+    }
+}
+
+pub fn peek_span(p: &mut Parser) -> PResult<Span> {
+    Ok(p.peek()?.span)
+}
+
+/// How POV-Ray names a token in "…, X found instead": keywords and punctuation bare,
+/// built-in functions and colour keywords by their kind (a float literal is POV-Ray's
+/// "float function 'float constant'"), declared identifiers by their type.
+pub fn describe_next(p: &mut Parser) -> PResult<String> {
+    let kind = p.peek()?.kind.clone();
+    Ok(match kind {
+        TokenKind::Float(_) => "float function 'float constant'".into(),
+        TokenKind::Keyword(k) if FLOAT_KEYWORDS.contains(&k) => format!("float function '{k}'"),
+        TokenKind::Keyword(k) if VECTOR_KEYWORDS.contains(&k) => format!("vector function '{k}'"),
+        TokenKind::Keyword(k) if COLOUR_KEYWORDS.contains(&k) && !k.starts_with("colo") => {
+            format!("color keyword '{k}'")
+        }
+        TokenKind::Keyword(s) | TokenKind::Punct(s) => s.to_string(),
+        _ => p.describe(&kind),
+    })
+}
+
+/// `Found_Instead_Error`: "<what> '<context>', <next token> found instead", at the next token.
+pub fn found_instead(
+    p: &mut Parser,
+    what: &str,
+    context: &str,
+) -> PResult<Box<crate::diag::Diagnostic>> {
+    let found = describe_next(p)?;
+    let span = peek_span(p)?;
+    Ok(p.error(format!("{what} '{context}', {found} found instead"), span))
+}
+
+/// `Expectation_Error`: "Expected '<what>', <next token> found instead".
+pub fn expected(p: &mut Parser, what: &str) -> PResult<Box<crate::diag::Diagnostic>> {
+    let found = describe_next(p)?;
+    let span = peek_span(p)?;
+    Ok(p.error(format!("Expected '{what}', {found} found instead"), span))
+}
+
+/// `Parse_Begin`: the `{` after the statement keyword `context`.
+pub fn open(p: &mut Parser, context: &str) -> PResult<()> {
+    if p.eat_punct("{")? {
+        return Ok(());
+    }
+    Err(found_instead(p, "Missing { after", context)?)
+}
+
+/// `Parse_End`: the `}` that closes the block of `context`.
+pub fn close(p: &mut Parser, context: &str) -> PResult<()> {
+    if p.eat_punct("}")? {
+        return Ok(());
+    }
+    Err(found_instead(p, "No matching } in", context)?)
+}
+
+/// `Parse_Comma`: an optional comma.
+pub fn comma(p: &mut Parser) -> PResult<()> {
+    p.eat_punct(",")?;
+    Ok(())
+}
+
+fn is_float_start(p: &mut Parser) -> PResult<bool> {
+    let kind = p.peek()?.kind.clone();
+    Ok(match kind {
+        TokenKind::Float(_) => true,
+        TokenKind::Punct(s) => matches!(s, "-" | "+" | "(" | "!"),
+        TokenKind::Keyword(k) => FLOAT_KEYWORDS.contains(&k),
+        TokenKind::Ident(n) => matches!(ident_sample(p, &n), Some(Value::Float(_))),
+        _ => false,
+    })
+}
+
+/// Whether the next token starts any numeric expression: float, vector or colour
+/// (POV-Ray's `CASE_EXPRESS`).
+pub fn starts_expression(p: &mut Parser) -> PResult<bool> {
+    if is_float_start(p)? {
+        return Ok(true);
+    }
+    let kind = p.peek()?.kind.clone();
+    Ok(match kind {
+        TokenKind::Punct("<") => true,
+        TokenKind::Keyword(k) => COLOUR_KEYWORDS.contains(&k) || VECTOR_KEYWORDS.contains(&k),
+        TokenKind::Ident(n) => {
+            matches!(
+                ident_sample(p, &n),
+                Some(Value::Vector(_) | Value::Colour(_))
+            )
+        }
+        _ => false,
+    })
+}
+
+/// Whether the next token starts a colour (keyword or colour identifier).
+pub fn starts_colour(p: &mut Parser) -> PResult<bool> {
+    let kind = p.peek()?.kind.clone();
+    Ok(match kind {
+        TokenKind::Keyword(k) => COLOUR_KEYWORDS.contains(&k),
+        TokenKind::Ident(n) => matches!(ident_sample(p, &n), Some(Value::Colour(_))),
+        _ => false,
+    })
+}
+
+/// A colour where only RGB counts (light colours, `ambient`, …): filter and transmit are
+/// dropped, with POV-Ray's warning unless they came from a float promoted to all channels.
+pub fn parse_rgb(p: &mut Parser) -> PResult<crate::ast::Colour> {
+    let span = p.peek()?.span;
+    let c = p.parse_colour()?;
+    let promoted = [c.g, c.b, c.f, c.t].iter().all(|&v| v == c.r);
+    let what = match (c.f != 0.0, c.t != 0.0) {
+        _ if promoted => None,
+        (true, true) => Some("filter and transmit components"),
+        (true, false) => Some("filter component"),
+        (false, true) => Some("transmit component"),
+        (false, false) => None,
+    };
+    if let Some(what) = what {
+        p.warn(
+            format!("Expected pure RGB color expression, unexpected {what} will have no effect."),
+            span,
+        );
+    }
+    Ok(crate::ast::Colour::rgb(c.r, c.g, c.b))
+}
+
+/// `Allow_Float`: a float if one follows, else `default`.
+pub fn allow_float(p: &mut Parser, default: f64) -> PResult<f64> {
+    if is_float_start(p)? {
+        p.parse_float()
+    } else {
+        Ok(default)
+    }
+}
+
+/// An optional boolean after a flag keyword (`hollow`, `no_image off`, …).
+pub fn allow_bool(p: &mut Parser) -> PResult<bool> {
+    Ok(allow_float(p, 1.0)? > 0.0)
+}
+
+/// A float expected to be a whole number (`max_trace_level 5`); truncates like C's `(int)`.
+pub fn parse_int(p: &mut Parser) -> PResult<i64> {
+    let v = p.parse_float()?;
+    Ok(if v.is_finite() { v as i64 } else { 0 })
+}
+
+/// Consumes tokens up to and including the `}` matching an already consumed `{`. Every
+/// token still goes through the interpreter, so directives and macros inside run.
+pub fn skip_to_close(p: &mut Parser, context: &str) -> PResult<()> {
+    let mut depth = 1usize;
+    loop {
+        let kind = p.peek()?.kind.clone();
+        match kind {
+            TokenKind::Eof => return Err(found_instead(p, "No matching } in", context)?),
+            TokenKind::Punct("{") => depth += 1,
+            TokenKind::Punct("}") => {
+                depth -= 1;
+                if depth == 0 {
+                    p.next()?;
+                    return Ok(());
+                }
+            }
+            _ => {}
+        }
+        p.next()?;
+    }
+}
+
+/// Skips one item inside a block: a balanced `{…}` group or a single token.
+pub fn skip_item(p: &mut Parser, context: &str) -> PResult<()> {
+    let tok = p.next()?;
+    if tok.kind == TokenKind::Punct("{") {
+        skip_to_close(p, context)?;
+    }
+    Ok(())
+}
+
+/// Skips `keyword { … }` (the keyword already consumed) with one warning naming it.
+pub fn skip_block_with_warning(p: &mut Parser, keyword: &str, span: Span) -> PResult<()> {
+    p.warn(
+        format!("'{keyword}' is not supported yet; the block is ignored."),
+        span,
+    );
+    open(p, keyword)?;
+    skip_to_close(p, keyword)
+}

@@ -1,0 +1,77 @@
+//! Snapshot tests over `tests/cases`: `ok/*.pov` snapshot the expanded token stream and
+//! `#debug` output; `err/*.pov` snapshot the diagnostics in both renderings.
+
+use lang::diag::{render_diagnostics, Severity, Style};
+use lang::{expand_file, Expansion, ParseOptions};
+use std::fmt::Write;
+use std::path::{Path, PathBuf};
+
+fn expand(rel: &str) -> Expansion {
+    let opts = ParseOptions {
+        library_paths: vec![
+            PathBuf::from("tests/cases/inc"),
+            PathBuf::from("tests/cases/inc2"),
+        ],
+        ..Default::default()
+    };
+    expand_file(Path::new(&format!("tests/cases/{rel}")), &opts)
+}
+
+fn listing(e: &Expansion) -> String {
+    let mut s = String::new();
+    for (text, span) in &e.tokens {
+        let (_, line, col) = e.sources.locate(*span);
+        writeln!(s, "{line}:{col} {text}").unwrap();
+    }
+    s
+}
+
+fn ok_case(name: &str) {
+    let e = expand(&format!("ok/{name}.pov"));
+    let errors: Vec<_> = e
+        .diagnostics
+        .iter()
+        .filter(|d| d.severity == Severity::Error)
+        .cloned()
+        .collect();
+    assert!(
+        errors.is_empty(),
+        "{}",
+        render_diagnostics(&errors, &e.sources, Style::Rustc)
+    );
+    let out = format!("--- tokens\n{}--- debug\n{}", listing(&e), e.debug_output);
+    insta::assert_snapshot!(format!("ok_{name}"), out);
+}
+
+fn err_case(name: &str) {
+    let e = expand(&format!("err/{name}.pov"));
+    assert_eq!(
+        e.diagnostics.last().map(|d| d.severity),
+        Some(Severity::Error),
+        "{name} must fail"
+    );
+    let out = format!(
+        "--- rustc\n{}--- povray\n{}",
+        render_diagnostics(&e.diagnostics, &e.sources, Style::Rustc),
+        render_diagnostics(&e.diagnostics, &e.sources, Style::PovRay)
+    );
+    insta::assert_snapshot!(format!("err_{name}"), out);
+}
+
+macro_rules! cases {
+    ($runner:ident: $($name:ident),* $(,)?) => {
+        $(#[test] fn $name() { $runner(stringify!($name)); })*
+    };
+}
+
+mod ok {
+    use super::ok_case;
+    cases!(ok_case: tokens, directives, macros, expressions, splines_functions, includes_and_read);
+}
+
+mod err {
+    use super::err_case;
+    cases!(err_case: missing_include, syntax_error, undeclared_ident, macro_arg_count,
+        runaway_recursion, unclosed_comment, bad_number, error_directive, unclosed_if,
+        comparison_needs_parens, error_in_include);
+}

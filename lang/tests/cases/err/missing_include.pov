@@ -1,0 +1,2 @@
+#include "chain.inc"
+Load("does_not_exist.inc")

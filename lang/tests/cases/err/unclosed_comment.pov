@@ -1,0 +1,2 @@
+#declare A = 1;
+/* this comment /* is nested */ but never closed

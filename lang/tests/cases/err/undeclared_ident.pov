@@ -1,0 +1,2 @@
+#declare Radius = 1;
+#declare Diameter = 2 * Radus;

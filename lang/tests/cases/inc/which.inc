@@ -1,0 +1,2 @@
+// Found first: tests/cases/inc is the first library path.
+#declare Which = "inc";

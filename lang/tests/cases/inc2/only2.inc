@@ -1,0 +1,2 @@
+// Found by appending .inc to "only2".
+#declare Only2 = "yes";

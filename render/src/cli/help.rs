@@ -1,0 +1,45 @@
+//! The `--help` text.
+
+pub const HELP: &str = "\
+povrs - render POV-Ray 3.7 scenes
+
+Usage:
+  povrs [switches] [+I]scene[.pov] [file.ini ...]
+  povrs scene.pov -o out.png -W 640 -H 480
+  povrs check scene.pov          parse only, print diagnostics
+
+POV-Ray switches (+ turns on or sets, - turns off; letters in any case):
+  +I<file>        scene file (.pov added when there is no extension)
+  +O<file>        output PNG (default: scene name + .png in the current directory)
+  +W<n> +H<n>     image size (default 800x600, like povray with Debian's povray.ini)
+  +A[<t>] -A      antialiasing on (threshold t, default 0.3) / off
+  +R<n>           antialias depth (1-9, default 3)
+  +AM<n>          sampling method (only 1 is implemented)
+  +J[<a>] -J      antialias jitter on (amount a, default 1.0) / off
+  +L<dir>         add an include directory (repeatable)
+  +WT<n>          worker threads (default: all cores)
+  +UA -UA         alpha channel on / off
+  +F[N][16] -F    PNG output, 8 or 16 bits / no output file
+  +SR +ER +SC +EC partial render (fraction or 1-based pixel)
+  +K<clock>       value of clock
+  +MV<version>    initial #version
+  +V -V           statistics and timing on stderr / quiet
+  +D -D           display (accepted; there is no preview window)
+  Declare=NAME=VALUE   predeclare a float
+  file.ini        read INI options (Width=, Antialias=on, Library_Path=, ...)
+
+Plain options:
+  -o, --output <file>     output file
+  -W, --width <n>         image width
+  -H, --height <n>        image height
+  -t, --threads <n>       worker threads
+  -L, --library-path <d>  include directory
+  --message-format <fmt>  'rustc' (default) or 'pov' diagnostics
+  --parse-timeout <s>     give up parsing after s seconds (endless loops)
+  -h, --help              this text
+  --version               print the version
+
+Without +L the include path is the scene's folder, then $POVRAY_INCLUDE, then
+/usr/share/povray-3.7/include. Diagnostics go to stderr. Exit status 1 on any
+error, in which case no image is written.
+";

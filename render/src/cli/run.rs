@@ -1,0 +1,154 @@
+//! One `povrs` run: find the scene, parse it, and (unless only checking) render it and
+//! write the image. Every problem is reported before returning; the image is written only
+//! when there was no error, and atomically, so a failed run leaves no file behind.
+
+use super::args::Mode;
+use super::options::Settings;
+use super::paths;
+use super::plan;
+use super::report::Reporter;
+use crate::stats::Stats;
+use crate::RenderOptions;
+use lang::ast::Scene;
+use lang::source::SourceMap;
+use std::ffi::OsString;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+/// Marks a run that failed; the reason has already been reported.
+#[derive(Debug)]
+pub struct Failed;
+
+pub fn run(mode: Mode, s: &Settings, r: &mut Reporter) -> Result<(), Failed> {
+    let scene_path = find_scene(s).map_err(|e| fail(r, e))?;
+    let target = match mode {
+        Mode::Check => None,
+        Mode::Render => Some(prepare_render(s, &scene_path).map_err(|e| fail(r, e))?),
+    };
+    let (scene, sources) = parse(s, &scene_path, r)?;
+    match target {
+        Some((opts, output)) => render_and_write(s, &scene, &sources, &opts, output, r),
+        None => Ok(()),
+    }
+}
+
+/// The scene, when it parsed without errors; diagnostics are reported either way.
+fn parse(s: &Settings, path: &Path, r: &mut Reporter) -> Result<(Scene, SourceMap), Failed> {
+    let library = library_paths(s, path, std::env::var_os("POVRAY_INCLUDE"));
+    let started = Instant::now();
+    let parsed = lang::parse_file(path, &plan::parse_options(s, library));
+    r.emit(&parsed.diagnostics, &parsed.sources);
+    match parsed.scene {
+        Some(scene) if r.error_count() == 0 => {
+            if s.verbose {
+                let time = seconds(started.elapsed());
+                r.info(&format!("Parsed '{}' in {time}", path.display()));
+            }
+            Ok((scene, parsed.sources))
+        }
+        _ => {
+            r.parse_failed();
+            Err(Failed)
+        }
+    }
+}
+
+fn render_and_write(
+    s: &Settings,
+    scene: &Scene,
+    sources: &SourceMap,
+    opts: &RenderOptions,
+    output: Option<PathBuf>,
+    r: &mut Reporter,
+) -> Result<(), Failed> {
+    let started = Instant::now();
+    let result = crate::render(scene, opts);
+    let render_time = started.elapsed();
+    r.emit(&result.warnings, sources);
+    if s.verbose {
+        r.info(&stats_block(&result.stats, opts, render_time));
+    }
+    let Some(path) = output else {
+        return Ok(());
+    };
+    let png = plan::png_options(s, scene);
+    crate::output::write_png(&result.image, &path, &png)
+        .map_err(|e| fail(r, format!("cannot write '{}': {e}", path.display())))?;
+    if s.verbose {
+        r.info(&format!("Wrote '{}'", path.display()));
+    }
+    Ok(())
+}
+
+fn fail(r: &mut Reporter, message: String) -> Failed {
+    r.error(message);
+    Failed
+}
+
+fn find_scene(s: &Settings) -> Result<PathBuf, String> {
+    let raw = s
+        .input
+        .as_deref()
+        .ok_or("no scene file given (try 'povrs --help')")?;
+    let path = paths::scene_path(raw);
+    if !path.is_file() {
+        return Err(format!("cannot open scene file '{}'", path.display()));
+    }
+    Ok(path)
+}
+
+/// Everything about the image that can be checked before parsing: its size and where it
+/// goes (`None` with `-F`).
+fn prepare_render(s: &Settings, scene: &Path) -> Result<(RenderOptions, Option<PathBuf>), String> {
+    let opts = plan::render_options(s)?;
+    let output = match s.output_to_file {
+        true => Some(paths::output_path(s.output.as_deref(), scene)?),
+        false => None,
+    };
+    Ok((opts, output))
+}
+
+fn library_paths(s: &Settings, scene: &Path, env: Option<OsString>) -> Vec<PathBuf> {
+    let system = Path::new(paths::SYSTEM_INCLUDE);
+    paths::library_paths(&s.library_paths, scene, env.as_deref(), system)
+}
+
+fn seconds(d: Duration) -> String {
+    format!("{:.3} s", d.as_secs_f64())
+}
+
+/// The `+V` summary of a render.
+fn stats_block(st: &Stats, opts: &RenderOptions, time: Duration) -> String {
+    let threads = match opts.threads {
+        0 => "all cores".to_string(),
+        n => format!("{n} thread{}", if n == 1 { "" } else { "s" }),
+    };
+    let mut lines = vec![
+        format!(
+            "Rendered {}x{} in {} ({threads})",
+            opts.width,
+            opts.height,
+            seconds(time)
+        ),
+        format!("  Pixels:          {:>12}", st.pixels),
+        format!("  AA samples:      {:>12}", st.aa_samples),
+        format!("  Primary rays:    {:>12}", st.primary_rays),
+        format!("  Reflected rays:  {:>12}", st.reflected_rays),
+        format!("  Refracted rays:  {:>12}", st.refracted_rays),
+        format!("  Shadow rays:     {:>12}", st.shadow_rays),
+        format!("  Total rays:      {:>12}", st.total_rays()),
+        format!("  Bailouts:        {:>12}", st.bailouts),
+    ];
+    for (kind, tests, hits) in st.per_shape() {
+        let pct = if tests > 0 {
+            100.0 * hits as f64 / tests as f64
+        } else {
+            0.0
+        };
+        lines.push(format!(
+            "  {:<16} {tests:>12} tests {hits:>12} hits ({pct:.1}%)",
+            kind.name()
+        ));
+    }
+    lines.join("\n")
+}

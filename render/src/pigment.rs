@@ -1,0 +1,250 @@
+//! Pigments: a compiled [`lang::ast::Pigment`] evaluated at a world point to a
+//! five-channel colour (§8). Discrete patterns pick from their colour list (with
+//! POV-Ray's default colours); continuous ones go through the pattern pipeline and the
+//! colour map (§8.4).
+
+use crate::math::{Transform, Vec3};
+use crate::patterns::PatternFn;
+use lang::ast::{self, Colour, Pattern, PatternModifiers, PigmentEntry};
+use lang::diag::Diagnostic;
+
+#[derive(Clone, Debug)]
+enum Kind {
+    Solid(Colour),
+    Pattern(PatternFn),
+    /// A pattern the renderer cannot evaluate: always its fallback colour.
+    Fallback(Colour),
+}
+
+#[derive(Clone, Debug)]
+enum Entry {
+    Colour(Colour),
+    Pigment(Box<Pigment>),
+}
+
+impl Entry {
+    fn eval(&self, p: Vec3) -> Colour {
+        match self {
+            Entry::Colour(c) => *c,
+            Entry::Pigment(pg) => pg.eval(p),
+        }
+    }
+}
+
+/// A pigment ready for evaluation.
+#[derive(Clone, Debug)]
+pub struct Pigment {
+    kind: Kind,
+    /// World → pattern space; `None` for the identity.
+    inverse: Option<Transform>,
+    modifiers: PatternModifiers,
+    list: Vec<Entry>,
+    /// Map values rounded to f32 as POV-Ray stores them.
+    map: Vec<(f64, Entry)>,
+}
+
+/// Default colours for list patterns (pigment.cpp).
+fn default_list(kind: &Kind) -> &'static [Colour] {
+    const BLUE: Colour = Colour::rgb(0.0, 0.0, 1.0);
+    const GREEN: Colour = Colour::rgb(0.0, 1.0, 0.0);
+    const RED: Colour = Colour::rgb(1.0, 0.0, 0.0);
+    const MORTAR: Colour = Colour::rgb(0.5, 0.5, 0.5);
+    const BRICK: Colour = Colour::rgb(0.6, 0.15, 0.15);
+    match kind {
+        Kind::Pattern(PatternFn::Checker) => &[BLUE, GREEN],
+        Kind::Pattern(PatternFn::Hexagon) => &[BLUE, GREEN, RED],
+        Kind::Pattern(PatternFn::Brick { .. }) => &[MORTAR, BRICK],
+        _ => &[],
+    }
+}
+
+impl Pigment {
+    /// Compiles `p`; unsupported patterns and turbulence add a warning to `warnings`.
+    pub fn compile(p: &ast::Pigment, warnings: &mut Vec<Diagnostic>) -> Pigment {
+        let list: Vec<Entry> = p.list.iter().map(|e| compile_entry(e, warnings)).collect();
+        let map: Vec<(f64, Entry)> = p
+            .map
+            .iter()
+            .map(|(v, e)| (*v as f32 as f64, compile_entry(e, warnings)))
+            .collect();
+        let kind = match (&p.pattern, PatternFn::of(&p.pattern)) {
+            (Pattern::Solid(c), _) => Kind::Solid(*c),
+            (_, Some(f)) => Kind::Pattern(f),
+            (pattern, None) => {
+                if let Pattern::Unsupported { keyword, span } = pattern {
+                    warnings.push(Diagnostic::warning(
+                        format!("pattern '{keyword}' is not supported by the renderer; using its first colour"),
+                        *span,
+                    ));
+                }
+                let first = p.map.first().map(|(_, e)| e).or(p.list.first());
+                Kind::Fallback(first.map_or(Colour::BLACK, first_colour))
+            }
+        };
+        if p.modifiers.turbulence.is_some() && matches!(kind, Kind::Pattern(_)) {
+            warnings.push(Diagnostic::warning(
+                "turbulence is not supported by the renderer; ignored",
+                None,
+            ));
+        }
+        let mut list = list;
+        for (i, c) in default_list(&kind).iter().enumerate() {
+            if list.len() <= i {
+                list.push(Entry::Colour(*c));
+            }
+        }
+        Pigment {
+            kind,
+            inverse: (!p.transform.is_identity()).then(|| p.transform.inverse()),
+            modifiers: p.modifiers.clone(),
+            list,
+            map,
+        }
+    }
+
+    /// The colour at world point `p`.
+    pub fn eval(&self, p: Vec3) -> Colour {
+        match &self.kind {
+            Kind::Solid(c) | Kind::Fallback(c) => *c,
+            Kind::Pattern(f) => {
+                let q = self.inverse.as_ref().map_or(p, |t| t.point(p));
+                let v = f.value(q, &self.modifiers);
+                if f.is_discrete() {
+                    self.pick(v, q)
+                } else {
+                    self.blend(v, q)
+                }
+            }
+        }
+    }
+
+    fn pick(&self, v: f64, q: Vec3) -> Colour {
+        let i = (v as usize).min(self.list.len().saturating_sub(1));
+        self.list.get(i).map_or(Colour::BLACK, |e| e.eval(q))
+    }
+
+    /// Colour-map lookup (Search_Blend_Map); without a map the default black → white.
+    fn blend(&self, v: f64, q: Vec3) -> Colour {
+        let map = &self.map;
+        if map.is_empty() {
+            let g = v.clamp(0.0, 1.0);
+            return Colour::rgb(g, g, g);
+        }
+        let last = map.len() - 1;
+        if v >= map[last].0 {
+            return map[last].1.eval(q);
+        }
+        if v <= map[0].0 {
+            return map[0].1.eval(q);
+        }
+        let i = map
+            .iter()
+            .position(|(value, _)| *value >= v)
+            .unwrap_or(last);
+        let (cv, ce) = &map[i];
+        if *cv == v || i == 0 {
+            return ce.eval(q);
+        }
+        let (pv, pe) = &map[i - 1];
+        let f = (v - pv) / (cv - pv);
+        lerp(pe.eval(q), ce.eval(q), f)
+    }
+
+    /// Whether every colour this pigment can produce is opaque (no filter, no transmit);
+    /// such objects block shadow rays outright.
+    pub fn is_opaque(&self) -> bool {
+        let opaque = |c: &Colour| c.f == 0.0 && c.t == 0.0;
+        let entry = |e: &Entry| match e {
+            Entry::Colour(c) => opaque(c),
+            Entry::Pigment(p) => p.is_opaque(),
+        };
+        let own = match &self.kind {
+            Kind::Solid(c) | Kind::Fallback(c) => opaque(c),
+            _ => true,
+        };
+        own && self.list.iter().all(entry) && self.map.iter().all(|(_, e)| entry(e))
+    }
+}
+
+fn compile_entry(e: &PigmentEntry, warnings: &mut Vec<Diagnostic>) -> Entry {
+    match e {
+        PigmentEntry::Colour(c) => Entry::Colour(*c),
+        PigmentEntry::Pigment(p) => Entry::Pigment(Box::new(Pigment::compile(p, warnings))),
+    }
+}
+
+fn first_colour(e: &PigmentEntry) -> Colour {
+    match e {
+        PigmentEntry::Colour(c) => *c,
+        PigmentEntry::Pigment(p) => match &p.pattern {
+            Pattern::Solid(c) => *c,
+            _ => p
+                .map
+                .first()
+                .map(|(_, e)| e)
+                .or(p.list.first())
+                .map_or(Colour::BLACK, first_colour),
+        },
+    }
+}
+
+fn lerp(a: Colour, b: Colour, f: f64) -> Colour {
+    let (a, b) = (a.to_array(), b.to_array());
+    Colour::from_array(std::array::from_fn(|i| a[i] + f * (b[i] - a[i])))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn compiled(pattern: Pattern, map: Vec<(f64, Colour)>) -> Pigment {
+        let mut p = ast::Pigment::solid(Colour::BLACK);
+        p.pattern = pattern;
+        p.map = map
+            .into_iter()
+            .map(|(v, c)| (v, PigmentEntry::Colour(c)))
+            .collect();
+        Pigment::compile(&p, &mut Vec::new())
+    }
+
+    #[test]
+    fn checker_defaults_are_blue_and_green() {
+        let p = compiled(Pattern::Checker, vec![]);
+        assert_eq!(p.eval(Vec3::splat(0.5)), Colour::rgb(0.0, 0.0, 1.0));
+        assert_eq!(p.eval(Vec3::new(1.5, 0.5, 0.5)), Colour::rgb(0.0, 1.0, 0.0));
+    }
+
+    #[test]
+    fn colour_map_interpolates_and_steps() {
+        let red = Colour::rgb(1.0, 0.0, 0.0);
+        let green = Colour::rgb(0.0, 1.0, 0.0);
+        let blue = Colour::rgb(0.0, 0.0, 1.0);
+        let map = vec![
+            (0.25, red),
+            (0.5, green),
+            (0.5, blue),
+            (0.75, Colour::WHITE),
+        ];
+        let p = compiled(Pattern::Gradient(Vec3::X), map);
+        assert_eq!(p.eval(Vec3::new(0.1, 0.0, 0.0)), red);
+        let mid = p.eval(Vec3::new(0.375, 0.0, 0.0));
+        assert!((mid.r - 0.5).abs() < 1e-3 && (mid.g - 0.5).abs() < 1e-3);
+        let above = p.eval(Vec3::new(0.5 + 1e-3, 0.0, 0.0));
+        assert!(above.b > 0.9, "{above:?}");
+    }
+
+    #[test]
+    fn unsupported_pattern_warns_and_uses_first_colour() {
+        let mut p = ast::Pigment::solid(Colour::BLACK);
+        p.pattern = Pattern::Unsupported {
+            keyword: "bozo".into(),
+            span: None,
+        };
+        p.map = vec![(0.0, PigmentEntry::Colour(Colour::rgb(0.2, 0.3, 0.4)))];
+        let mut w = Vec::new();
+        let c = Pigment::compile(&p, &mut w);
+        assert_eq!(w.len(), 1);
+        assert!(w[0].message.contains("bozo"));
+        assert_eq!(c.eval(Vec3::ZERO), Colour::rgb(0.2, 0.3, 0.4));
+    }
+}

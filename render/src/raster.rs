@@ -1,0 +1,266 @@
+//! The image loop: primary rays through every pixel of the requested region, in
+//! parallel on a local rayon pool. Without antialiasing rows are independent; with AA
+//! method 1 (§11.1) the image is cut into 32-pixel blocks like POV-Ray's render blocks,
+//! each processed in order with its own border samples, so the result does not depend on
+//! the thread count or scheduling.
+
+use crate::colour::Rgb;
+use crate::film::{Image, Pixel};
+use crate::stats::Stats;
+use crate::trace::{TraceColour, Tracer};
+use crate::world::World;
+use crate::RenderOptions;
+use rayon::prelude::*;
+
+/// POV-Ray's default `Render_Block_Size`.
+const BLOCK: u32 = 32;
+/// Worker stack size: enough for 256 nested rays.
+const STACK_BYTES: usize = 64 << 20;
+/// `Antialias_Gamma` default.
+const AA_GAMMA: f64 = 2.5;
+
+/// The half-open pixel rectangle to render.
+#[derive(Clone, Copy, Debug)]
+struct Region {
+    x0: u32,
+    x1: u32,
+    y0: u32,
+    y1: u32,
+}
+
+impl Region {
+    fn of(opts: &RenderOptions) -> Region {
+        let clampx = |v: Option<u32>, d: u32| v.unwrap_or(d).min(opts.width);
+        let clampy = |v: Option<u32>, d: u32| v.unwrap_or(d).min(opts.height);
+        Region {
+            x0: clampx(opts.start_col, 0),
+            x1: clampx(opts.end_col, opts.width),
+            y0: clampy(opts.start_row, 0),
+            y1: clampy(opts.end_row, opts.height),
+        }
+    }
+}
+
+/// Renders `world` into a fresh image; also returns the summed statistics.
+pub fn render_image(world: &World, opts: &RenderOptions) -> (Image, Stats) {
+    let mut image = Image::new(opts.width, opts.height);
+    let region = Region::of(opts);
+    if region.x0 >= region.x1 || region.y0 >= region.y1 {
+        return (image, Stats::default());
+    }
+    // Deep reflection/refraction chains (max_trace_level up to 256) recurse; give the
+    // workers room for them.
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(opts.threads)
+        .stack_size(STACK_BYTES)
+        .build();
+    let run = |image: &mut Image| match opts.antialias {
+        Some(threshold) => render_aa(world, opts, region, threshold, image),
+        None => render_plain(world, opts, region, image),
+    };
+    let stats = match pool {
+        Ok(pool) => pool.install(|| run(&mut image)),
+        Err(_) => run(&mut image),
+    };
+    (image, stats)
+}
+
+fn to_pixel(c: TraceColour) -> Pixel {
+    Pixel::new(c.rgb.r as f32, c.rgb.g as f32, c.rgb.b as f32, c.t as f32)
+}
+
+fn sample(tr: &mut Tracer, x: f64, y: f64, alpha: bool) -> TraceColour {
+    match tr.world.camera.ray(x + 0.5, y + 0.5) {
+        Some(ray) => tr.primary(&ray, alpha),
+        // No ray for this position: black and fully transparent, as POV-Ray leaves it.
+        None => TraceColour {
+            rgb: crate::colour::Rgb::BLACK,
+            t: 1.0,
+        },
+    }
+}
+
+fn render_plain(world: &World, opts: &RenderOptions, r: Region, image: &mut Image) -> Stats {
+    let rows: Vec<(u32, Vec<Pixel>, Stats)> = (r.y0..r.y1)
+        .into_par_iter()
+        .map_init(
+            || Tracer::new(world),
+            |tr, y| {
+                let before = std::mem::take(&mut tr.stats);
+                let row: Vec<Pixel> = (r.x0..r.x1)
+                    .map(|x| to_pixel(sample(tr, x as f64, y as f64, opts.output_alpha)))
+                    .collect();
+                let mut stats = std::mem::replace(&mut tr.stats, before);
+                stats.pixels += row.len() as u64;
+                (y, row, stats)
+            },
+        )
+        .collect();
+    let mut total = Stats::default();
+    for (y, row, stats) in rows {
+        image.row_mut(y)[r.x0 as usize..r.x1 as usize].copy_from_slice(&row);
+        total += &stats;
+    }
+    total
+}
+
+/// A colour with transmit, as AA averages it.
+#[derive(Clone, Copy, Debug, Default)]
+struct Sample {
+    rgb: Rgb,
+    t: f64,
+}
+
+impl Sample {
+    fn of(c: TraceColour) -> Sample {
+        Sample { rgb: c.rgb, t: c.t }
+    }
+    /// Σ|Δ| over r, g, b and transmit after the AA gamma encoding.
+    fn distance(&self, o: &Sample) -> f64 {
+        let e = |v: f64| v.max(0.0).powf(1.0 / AA_GAMMA);
+        (e(self.rgb.r) - e(o.rgb.r)).abs()
+            + (e(self.rgb.g) - e(o.rgb.g)).abs()
+            + (e(self.rgb.b) - e(o.rgb.b)).abs()
+            + (e(self.t) - e(o.t)).abs()
+    }
+}
+
+struct AaParams {
+    threshold: f64,
+    depth: u32,
+    jitter: f64,
+    alpha: bool,
+}
+
+fn render_aa(
+    world: &World,
+    opts: &RenderOptions,
+    r: Region,
+    threshold: f64,
+    image: &mut Image,
+) -> Stats {
+    let depth = opts.aa_depth.clamp(1, 9);
+    let p = AaParams {
+        threshold: threshold.clamp(0.0, 1.0),
+        depth,
+        jitter: if opts.jitter {
+            opts.jitter_amount.clamp(0.0, 1.0) / depth as f64
+        } else {
+            0.0
+        },
+        alpha: opts.output_alpha,
+    };
+    let mut blocks = Vec::new();
+    let mut by = r.y0;
+    while by < r.y1 {
+        let mut bx = r.x0;
+        while bx < r.x1 {
+            blocks.push(Region {
+                x0: bx,
+                x1: (bx + BLOCK).min(r.x1),
+                y0: by,
+                y1: (by + BLOCK).min(r.y1),
+            });
+            bx += BLOCK;
+        }
+        by += BLOCK;
+    }
+    let done: Vec<(Region, Vec<Sample>, Stats)> = blocks
+        .into_par_iter()
+        .map_init(
+            || Tracer::new(world),
+            |tr, b| {
+                let before = std::mem::take(&mut tr.stats);
+                let px = aa_block(tr, b, &p);
+                let stats = std::mem::replace(&mut tr.stats, before);
+                (b, px, stats)
+            },
+        )
+        .collect();
+    let mut total = Stats::default();
+    for (b, px, stats) in done {
+        let bw = (b.x1 - b.x0) as usize;
+        for (j, y) in (b.y0..b.y1).enumerate() {
+            for (i, x) in (b.x0..b.x1).enumerate() {
+                let s = px[j * bw + i];
+                image.set(x, y, to_pixel(TraceColour { rgb: s.rgb, t: s.t }));
+            }
+        }
+        total += &stats;
+    }
+    total
+}
+
+/// NonAdaptiveSupersamplingM1 for one block: the row above and the column left of the
+/// block are sampled but never supersampled; each pixel is compared with its (possibly
+/// already supersampled) left and upper neighbours.
+fn aa_block(tr: &mut Tracer, b: Region, p: &AaParams) -> Vec<Sample> {
+    let (bw, bh) = ((b.x1 - b.x0) as usize + 1, (b.y1 - b.y0) as usize + 1);
+    // Grid with one extra row (top) and column (left) of border samples.
+    let mut px = vec![Sample::default(); bw * bh];
+    let mut done = vec![false; bw * bh];
+    let at = |i: usize, j: usize| j * bw + i;
+    for i in 0..bw {
+        let x = b.x0 as f64 - 1.0 + i as f64;
+        px[at(i, 0)] = Sample::of(sample(tr, x, b.y0 as f64 - 1.0, p.alpha));
+        done[at(i, 0)] = true;
+    }
+    for j in 1..bh {
+        let y = (b.y0 as usize + j - 1) as f64;
+        px[at(0, j)] = Sample::of(sample(tr, b.x0 as f64 - 1.0, y, p.alpha));
+        done[at(0, j)] = true;
+        for i in 1..bw {
+            let x = (b.x0 as usize + i - 1) as f64;
+            px[at(i, j)] = Sample::of(sample(tr, x, y, p.alpha));
+            tr.stats.pixels += 1;
+            let (l, t, c) = (at(i - 1, j), at(i, j - 1), at(i, j));
+            let left_diff = px[l].distance(&px[c]) >= p.threshold;
+            let top_diff = px[t].distance(&px[c]) >= p.threshold;
+            if left_diff && !done[l] {
+                px[l] = supersample(tr, x - 1.0, y, px[l], p);
+                done[l] = true;
+            }
+            if top_diff && !done[t] {
+                px[t] = supersample(tr, x, y - 1.0, px[t], p);
+                done[t] = true;
+            }
+            if left_diff || top_diff {
+                px[c] = supersample(tr, x, y, px[c], p);
+                done[c] = true;
+            }
+        }
+    }
+    let mut out = Vec::with_capacity((bw - 1) * (bh - 1));
+    for j in 1..bh {
+        out.extend_from_slice(&px[at(1, j)..at(bw, j)]);
+    }
+    out
+}
+
+/// SupersampleOnePixel: an n×n grid around the pixel centre, jittered, averaged with the
+/// centre sample already taken.
+fn supersample(tr: &mut Tracer, x: f64, y: f64, centre: Sample, p: &AaParams) -> Sample {
+    let n = p.depth;
+    let step = 1.0 / n as f64;
+    let mut acc = centre;
+    for sy in 0..n {
+        for sx in 0..n {
+            let ox = -0.5 + (sx as f64 + 0.5) * step;
+            let oy = -0.5 + (sy as f64 + 0.5) * step;
+            let (jx, jy) = if p.jitter > 0.0 {
+                crate::jitter::jitter2d(x + ox, y + oy)
+            } else {
+                (0.0, 0.0)
+            };
+            let s = sample(tr, x + ox + jx * p.jitter, y + oy + jy * p.jitter, p.alpha);
+            acc.rgb += s.rgb;
+            acc.t += s.t;
+            tr.stats.aa_samples += 1;
+        }
+    }
+    let k = 1.0 / (n * n + 1) as f64;
+    Sample {
+        rgb: acc.rgb * k,
+        t: acc.t * k,
+    }
+}

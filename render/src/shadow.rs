@@ -1,0 +1,205 @@
+//! Shadow rays (§1.6, §9.6): how much of a light reaches a point. Opaque blockers stop
+//! it; transparent ones tint it by Π(C·f + t) (with fake caustics and interior fade) and
+//! the ray continues from the blocker, straight (no refraction). Area lights average
+//! their grid hierarchically.
+
+use crate::colour::Rgb;
+use crate::interior::{self, InteriorList};
+use crate::lighting::{AreaGrid, Light, LightRay};
+use crate::math::{Ray, Vec3};
+use crate::shapes::Hit;
+use crate::stats::RayKind;
+use crate::trace::{RayState, Tracer};
+use crate::world::Visibility;
+
+/// Shadow rays ignore blockers this close to the surface or to the light.
+const SHADOW_TOLERANCE: f64 = 1e-3;
+
+impl<'w> Tracer<'w> {
+    /// TraceShadowRay: `colour` (the attenuated light colour) as it arrives at `p`.
+    pub(crate) fn shadow_filter(
+        &mut self,
+        light: &Light,
+        p: Vec3,
+        lray: &LightRay,
+        colour: Rgb,
+        st: &RayState,
+    ) -> Rgb {
+        if st.level > self.world.settings.max_trace_level {
+            return Rgb::BLACK;
+        }
+        match &light.area {
+            Some(grid) if grid.size1 > 1 || grid.size2 > 1 => {
+                let grid = grid.facing(lray.dir);
+                self.area_shadow(light, &grid, p, colour, st)
+            }
+            _ => self.point_shadow(p, lray, colour, st.interiors),
+        }
+    }
+
+    /// TracePointLightShadowRay.
+    fn point_shadow(
+        &mut self,
+        p: Vec3,
+        lray: &LightRay,
+        mut colour: Rgb,
+        mut interiors: InteriorList,
+    ) -> Rgb {
+        let mut ray = Ray::new(p, lray.dir);
+        let mut depth = lray.depth;
+        loop {
+            self.stats.count_ray(RayKind::Shadow);
+            let world = self.world;
+            let limit = depth - SHADOW_TOLERANCE;
+            let Some(hit) = world.closest(
+                &ray,
+                SHADOW_TOLERANCE,
+                limit,
+                Visibility::Shadow,
+                &mut self.stats,
+                &mut self.scratch,
+            ) else {
+                return colour;
+            };
+            colour = self.blocker_filter(&hit, &ray, colour, &mut interiors);
+            if colour.is_zero() && world.materials[hit.leaf.material as usize].opaque {
+                return Rgb::BLACK;
+            }
+            if colour.is_zero() {
+                return colour;
+            }
+            depth -= hit.t;
+            ray = Ray {
+                origin: hit.point,
+                ..ray
+            };
+        }
+    }
+
+    /// ComputeShadowColour/ComputeShadowTexture for one blocker; also steps the shadow
+    /// ray's interior list across the blocker's surface.
+    fn blocker_filter(
+        &self,
+        hit: &Hit<'w>,
+        ray: &Ray,
+        colour: Rgb,
+        interiors: &mut InteriorList,
+    ) -> Rgb {
+        let world = self.world;
+        let leaf = hit.leaf;
+        let material = &world.materials[leaf.material as usize];
+        let id = leaf.interior;
+        let filtered = if material.opaque {
+            Rgb::BLACK
+        } else {
+            let mut n = if leaf.inverse {
+                -hit.normal
+            } else {
+                hit.normal
+            };
+            let back = n.dot(ray.dir) > 0.0;
+            if back {
+                n = -n;
+            }
+            let int = &world.interiors[id as usize];
+            let mut tmp = Rgb::WHITE;
+            for layer in material.layers(back) {
+                let c = layer.pigment.eval(hit.point);
+                tmp *= Rgb::of(&c) * c.f + Rgb::splat(c.t);
+                if int.caustics != 0.0 {
+                    tmp = tmp * (1.0 + n.dot(ray.dir).abs().powf(int.caustics * 45.0));
+                }
+            }
+            if interiors.contains(id) {
+                tmp *= interior::fade(int, hit.t, true);
+            }
+            colour * tmp
+        };
+        if interiors.is_empty() || !interiors.remove(id) {
+            interiors.push(id);
+        }
+        filtered
+    }
+
+    /// TraceAreaLightShadowRay: hierarchical average over the unjittered grid.
+    fn area_shadow(
+        &mut self,
+        light: &Light,
+        grid: &AreaGrid,
+        p: Vec3,
+        colour: Rgb,
+        st: &RayState,
+    ) -> Rgb {
+        let n = (grid.size1 * grid.size2) as usize;
+        let mut cache = std::mem::take(&mut self.area_cache);
+        cache.clear();
+        cache.resize(n, None);
+        let mut job = AreaJob {
+            light,
+            grid,
+            p,
+            colour,
+            interiors: st.interiors,
+            cache,
+        };
+        let c = self.area_subset(&mut job, (0, 0, grid.size1 - 1, grid.size2 - 1), 0);
+        self.area_cache = job.cache;
+        c
+    }
+
+    fn area_sample(&mut self, job: &mut AreaJob, u: u32, v: u32) -> Rgb {
+        let i = (u * job.grid.size2 + v) as usize;
+        if let Some(c) = job.cache[i] {
+            return c;
+        }
+        let lray = job.light.ray_from(job.p, job.grid.offset(u, v));
+        let c = self.point_shadow(job.p, &lray, job.colour, job.interiors);
+        job.cache[i] = Some(c);
+        c
+    }
+
+    fn area_subset(
+        &mut self,
+        job: &mut AreaJob,
+        (u1, v1, u2, v2): (u32, u32, u32, u32),
+        level: u32,
+    ) -> Rgb {
+        let corners = [(u1, v1), (u2, v1), (u1, v2), (u2, v2)];
+        let mut s = [Rgb::BLACK; 4];
+        for (k, &(u, v)) in corners.iter().enumerate() {
+            s[k] = self.area_sample(job, u, v);
+        }
+        if u2 - u1 > 1 || v2 - v1 > 1 {
+            let differ = |a: Rgb, b: Rgb| a.sum_abs_diff(b) > 0.1;
+            if level < job.grid.adaptive
+                || differ(s[0], s[1])
+                || differ(s[1], s[3])
+                || differ(s[3], s[2])
+                || differ(s[2], s[0])
+            {
+                let (ul, uh) = ((u1 + u2) / 2, (u1 + u2).div_ceil(2));
+                let (vl, vh) = ((v1 + v2) / 2, (v1 + v2).div_ceil(2));
+                let quads = [
+                    (u1, v1, ul, vl),
+                    (uh, v1, u2, vl),
+                    (u1, vh, ul, v2),
+                    (uh, vh, u2, v2),
+                ];
+                for (k, q) in quads.into_iter().enumerate() {
+                    s[k] = self.area_subset(job, q, level + 1);
+                }
+            }
+        }
+        (s[0] + s[1] + s[2] + s[3]) * 0.25
+    }
+}
+
+/// One area-light shadow evaluation in progress.
+struct AreaJob<'a> {
+    light: &'a Light,
+    grid: &'a AreaGrid,
+    p: Vec3,
+    colour: Rgb,
+    interiors: InteriorList,
+    cache: Vec<Option<Rgb>>,
+}

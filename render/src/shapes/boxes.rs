@@ -1,0 +1,85 @@
+//! `box { A, B }` with corners sorted per axis; the boundary counts as inside.
+
+use super::LocalHits;
+use crate::math::{Aabb, Ray, Vec3};
+
+const DEPTH_TOLERANCE: f64 = 1e-6;
+
+#[derive(Clone, Debug)]
+pub struct BoxShape {
+    pub min: Vec3,
+    pub max: Vec3,
+}
+
+fn axis_normal(axis: usize, sign: f64) -> Vec3 {
+    match axis {
+        0 => Vec3::new(sign, 0.0, 0.0),
+        1 => Vec3::new(0.0, sign, 0.0),
+        _ => Vec3::new(0.0, 0.0, sign),
+    }
+}
+
+impl BoxShape {
+    pub fn intersect(&self, ray: &Ray, out: &mut LocalHits) {
+        let mut t_near = f64::NEG_INFINITY;
+        let mut t_far = f64::INFINITY;
+        let (mut n_near, mut n_far) = (Vec3::ZERO, Vec3::ZERO);
+        for a in 0..3 {
+            let (o, d) = (ray.origin[a], ray.dir[a]);
+            if d.abs() < 1e-10 {
+                if o < self.min[a] || o > self.max[a] {
+                    return;
+                }
+                continue;
+            }
+            let (mut t0, mut t1) = ((self.min[a] - o) / d, (self.max[a] - o) / d);
+            let (mut s0, mut s1) = (-1.0, 1.0);
+            if t0 > t1 {
+                std::mem::swap(&mut t0, &mut t1);
+                std::mem::swap(&mut s0, &mut s1);
+            }
+            if t0 > t_near {
+                t_near = t0;
+                n_near = axis_normal(a, s0);
+            }
+            if t1 < t_far {
+                t_far = t1;
+                n_far = axis_normal(a, s1);
+            }
+            if t_near > t_far {
+                return;
+            }
+        }
+        if t_near > DEPTH_TOLERANCE {
+            out.push(t_near, n_near);
+        }
+        if t_far > DEPTH_TOLERANCE {
+            out.push(t_far, n_far);
+        }
+    }
+    pub fn inside(&self, p: Vec3) -> bool {
+        Aabb::new(self.min, self.max).contains(p)
+    }
+    pub fn bounds(&self) -> Aabb {
+        Aabb::new(self.min, self.max)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn enters_and_leaves_through_faces() {
+        let b = BoxShape {
+            min: Vec3::splat(-1.0),
+            max: Vec3::splat(1.0),
+        };
+        let mut h = LocalHits::default();
+        b.intersect(&Ray::new(Vec3::new(0.0, 0.0, -5.0), Vec3::Z), &mut h);
+        assert_eq!(h.len, 2);
+        assert_eq!((h.t[0], h.n[0]), (4.0, -Vec3::Z));
+        assert_eq!((h.t[1], h.n[1]), (6.0, Vec3::Z));
+        assert!(b.inside(Vec3::X));
+    }
+}

@@ -1,0 +1,252 @@
+//! The object tree the tracer intersects: leaves (a primitive with its transform,
+//! `inverse` flag, clipping objects and material) and CSG nodes ([`super::csg`]).
+//! All hits along a ray are collected, because CSG and clipping filter them by
+//! inside tests of other objects.
+
+use super::csg::Csg;
+use super::{Geometry, LocalHits};
+use crate::math::{Aabb, Ray, Transform, Vec3};
+use crate::stats::Stats;
+
+/// One surface crossing in world space.
+#[derive(Clone, Copy, Debug)]
+pub struct Hit<'w> {
+    pub t: f64,
+    pub point: Vec3,
+    /// Unit geometric normal as the primitive defines it (not yet flipped for `inverse`
+    /// or towards the ray).
+    pub normal: Vec3,
+    pub leaf: &'w Leaf,
+}
+
+#[derive(Clone, Debug)]
+pub struct Leaf {
+    pub geom: Geometry,
+    /// Object → world; `None` when the identity.
+    pub transform: Option<Transform>,
+    pub inverse: bool,
+    /// Index into the world's materials.
+    pub material: u32,
+    /// Identity of the interior for the ray's interior list.
+    pub interior: u32,
+    pub double_illuminate: bool,
+    pub clip: Vec<Node>,
+    pub bounds: Aabb,
+}
+
+#[derive(Clone, Debug)]
+pub enum Node {
+    Leaf(Box<Leaf>),
+    Csg(Csg),
+}
+
+impl Leaf {
+    pub fn new(geom: Geometry, transform: Option<Transform>, material: u32, interior: u32) -> Leaf {
+        let local = geom.bounds();
+        let bounds = match &transform {
+            Some(t) => local.transformed(t),
+            None => local,
+        };
+        Leaf {
+            geom,
+            transform,
+            inverse: false,
+            material,
+            interior,
+            double_illuminate: false,
+            clip: Vec::new(),
+            bounds,
+        }
+    }
+
+    pub fn hits<'w>(&'w self, ray: &Ray, stats: &mut Stats, out: &mut Vec<Hit<'w>>) {
+        if !self.inverse && !self.bounds.hit(ray, f64::INFINITY) {
+            return;
+        }
+        let mut local = LocalHits::default();
+        let scale = match &self.transform {
+            Some(t) => {
+                let (oray, len) = ray.to_object(t);
+                self.geom.intersect(&oray, &mut local);
+                len
+            }
+            None => {
+                self.geom.intersect(ray, &mut local);
+                1.0
+            }
+        };
+        stats.count_test(self.geom.kind(), local.len > 0);
+        for i in 0..local.len {
+            let t = local.t[i] / scale;
+            let n = match &self.transform {
+                Some(tr) => tr.normal(local.n[i]),
+                None => local.n[i],
+            };
+            let point = ray.at(t);
+            if self.clip.iter().all(|c| c.inside(point)) {
+                out.push(Hit {
+                    t,
+                    point,
+                    normal: n.normalize(),
+                    leaf: self,
+                });
+            }
+        }
+    }
+
+    pub fn inside(&self, p: Vec3) -> bool {
+        let q = match &self.transform {
+            Some(t) => t.inv_point(p),
+            None => p,
+        };
+        (self.geom.inside(q) != self.inverse) && self.clip.iter().all(|c| c.inside(p))
+    }
+}
+
+impl Node {
+    /// Appends every accepted hit along `ray` (any order, any positive distance).
+    pub fn hits<'w>(&'w self, ray: &Ray, stats: &mut Stats, out: &mut Vec<Hit<'w>>) {
+        match self {
+            Node::Leaf(l) => l.hits(ray, stats, out),
+            Node::Csg(c) => c.hits(ray, stats, out),
+        }
+    }
+
+    pub fn inside(&self, p: Vec3) -> bool {
+        match self {
+            Node::Leaf(l) => l.inside(p),
+            Node::Csg(c) => c.inside(p),
+        }
+    }
+
+    pub fn bounds(&self) -> Aabb {
+        match self {
+            Node::Leaf(l) => l.bounds,
+            Node::Csg(c) => c.bounds,
+        }
+    }
+
+    /// `inverse`: flips the inside of a leaf; CSG nodes are rewritten by De Morgan.
+    pub fn invert(self) -> Node {
+        match self {
+            Node::Leaf(mut l) => {
+                l.inverse = !l.inverse;
+                l.bounds = Aabb::INFINITE;
+                Node::Leaf(l)
+            }
+            Node::Csg(c) => Node::Csg(c.inverted()),
+        }
+    }
+
+    /// Restricts the node to the inside of `clips` and narrows its bounds accordingly.
+    pub fn clip(self, clips: Vec<Node>) -> Node {
+        if clips.is_empty() {
+            return self;
+        }
+        let bound = clips
+            .iter()
+            .fold(Aabb::INFINITE, |b, c| b.intersection(&c.bounds()));
+        match self {
+            Node::Leaf(mut l) => {
+                l.bounds = l.bounds.intersection(&bound);
+                l.clip.extend(clips);
+                Node::Leaf(l)
+            }
+            Node::Csg(mut c) => {
+                c.bounds = c.bounds.intersection(&bound);
+                c.clip.extend(clips);
+                Node::Csg(c)
+            }
+        }
+    }
+
+    /// The leaf whose inside contains `p`, searching CSG children in order.
+    pub fn leaf_containing(&self, p: Vec3) -> Option<&Leaf> {
+        match self {
+            Node::Leaf(l) => l.inside(p).then_some(&**l),
+            Node::Csg(c) => {
+                if !c.inside(p) {
+                    return None;
+                }
+                c.children.iter().find_map(|ch| ch.leaf_containing(p))
+            }
+        }
+    }
+
+    /// Visits every leaf.
+    pub fn for_each_leaf(&self, f: &mut impl FnMut(&Leaf)) {
+        match self {
+            Node::Leaf(l) => f(l),
+            Node::Csg(c) => c.children.iter().for_each(|ch| ch.for_each_leaf(f)),
+        }
+    }
+}
+
+/// Keeps the elements of `v[start..]` that satisfy `keep`, preserving order.
+pub(crate) fn retain_from<T: Copy>(v: &mut Vec<T>, start: usize, mut keep: impl FnMut(&T) -> bool) {
+    let mut w = start;
+    for r in start..v.len() {
+        if keep(&v[r]) {
+            v[w] = v[r];
+            w += 1;
+        }
+    }
+    v.truncate(w);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shapes::sphere::Sphere;
+
+    fn unit_sphere(t: Option<Transform>) -> Leaf {
+        Leaf::new(
+            Geometry::Sphere(Sphere {
+                centre: Vec3::ZERO,
+                radius: 1.0,
+            }),
+            t,
+            0,
+            0,
+        )
+    }
+
+    #[test]
+    fn transformed_leaf_reports_world_distances_and_normals() {
+        let t =
+            Transform::scale(Vec3::new(2.0, 1.0, 1.0)).then(&Transform::translate(Vec3::Z * 10.0));
+        let leaf = unit_sphere(Some(t));
+        let mut out = Vec::new();
+        leaf.hits(
+            &Ray::new(Vec3::new(-10.0, 0.0, 10.0), Vec3::X),
+            &mut Stats::default(),
+            &mut out,
+        );
+        assert_eq!(out.len(), 2);
+        assert!((out[0].t - 8.0).abs() < 1e-9);
+        assert!((out[0].normal - -Vec3::X).length() < 1e-9);
+        assert!(leaf.inside(Vec3::new(1.5, 0.0, 10.0)));
+    }
+
+    #[test]
+    fn clipping_discards_outside_hits() {
+        let clip = Node::Leaf(Box::new(Leaf::new(
+            Geometry::Plane(crate::shapes::plane::Plane {
+                normal: Vec3::Z,
+                distance: 0.0,
+            }),
+            None,
+            0,
+            0,
+        )));
+        let node = Node::Leaf(Box::new(unit_sphere(None))).clip(vec![clip]);
+        let mut out = Vec::new();
+        node.hits(
+            &Ray::new(Vec3::new(0.0, 0.0, -5.0), Vec3::Z),
+            &mut Stats::default(),
+            &mut out,
+        );
+        assert_eq!(out.len(), 1);
+        assert!((out[0].t - 4.0).abs() < 1e-12);
+    }
+}

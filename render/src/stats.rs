@@ -1,0 +1,127 @@
+//! Render statistics: rays by kind and intersection tests/hits per shape kind. Each worker
+//! counts into its own `Stats`; they are summed at the end, so counting needs no locking.
+
+use std::ops::AddAssign;
+
+/// What a traced ray was for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RayKind {
+    Primary,
+    Reflected,
+    Refracted,
+    Shadow,
+}
+
+/// Shape kinds as counted in statistics.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ShapeKind {
+    Sphere,
+    Plane,
+    Box,
+    Cylinder,
+    Cone,
+    Torus,
+    Disc,
+    Triangle,
+    SmoothTriangle,
+    Csg,
+    BoundingBox,
+}
+
+impl ShapeKind {
+    pub const ALL: [ShapeKind; 11] = [
+        ShapeKind::Sphere,
+        ShapeKind::Plane,
+        ShapeKind::Box,
+        ShapeKind::Cylinder,
+        ShapeKind::Cone,
+        ShapeKind::Torus,
+        ShapeKind::Disc,
+        ShapeKind::Triangle,
+        ShapeKind::SmoothTriangle,
+        ShapeKind::Csg,
+        ShapeKind::BoundingBox,
+    ];
+    pub fn name(self) -> &'static str {
+        match self {
+            ShapeKind::Sphere => "Sphere",
+            ShapeKind::Plane => "Plane",
+            ShapeKind::Box => "Box",
+            ShapeKind::Cylinder => "Cylinder",
+            ShapeKind::Cone => "Cone",
+            ShapeKind::Torus => "Torus",
+            ShapeKind::Disc => "Disc",
+            ShapeKind::Triangle => "Triangle",
+            ShapeKind::SmoothTriangle => "Smooth Triangle",
+            ShapeKind::Csg => "CSG",
+            ShapeKind::BoundingBox => "Bounding Box",
+        }
+    }
+}
+
+const N_SHAPES: usize = ShapeKind::ALL.len();
+
+/// Counters for one render.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Stats {
+    pub pixels: u64,
+    /// Extra samples traced by antialiasing.
+    pub aa_samples: u64,
+    pub primary_rays: u64,
+    pub reflected_rays: u64,
+    pub refracted_rays: u64,
+    pub shadow_rays: u64,
+    /// Rays stopped by `max_trace_level` or `adc_bailout`.
+    pub bailouts: u64,
+    tests: [u64; N_SHAPES],
+    hits: [u64; N_SHAPES],
+}
+
+impl Stats {
+    pub fn count_ray(&mut self, kind: RayKind) {
+        match kind {
+            RayKind::Primary => self.primary_rays += 1,
+            RayKind::Reflected => self.reflected_rays += 1,
+            RayKind::Refracted => self.refracted_rays += 1,
+            RayKind::Shadow => self.shadow_rays += 1,
+        }
+    }
+    #[inline]
+    pub fn count_test(&mut self, kind: ShapeKind, hit: bool) {
+        self.tests[kind as usize] += 1;
+        self.hits[kind as usize] += hit as u64;
+    }
+    pub fn tests(&self, kind: ShapeKind) -> u64 {
+        self.tests[kind as usize]
+    }
+    pub fn hits(&self, kind: ShapeKind) -> u64 {
+        self.hits[kind as usize]
+    }
+    /// `(kind, tests, hits)` for every kind tested at least once.
+    pub fn per_shape(&self) -> Vec<(ShapeKind, u64, u64)> {
+        ShapeKind::ALL
+            .iter()
+            .filter(|&&k| self.tests(k) > 0)
+            .map(|&k| (k, self.tests(k), self.hits(k)))
+            .collect()
+    }
+    pub fn total_rays(&self) -> u64 {
+        self.primary_rays + self.reflected_rays + self.refracted_rays + self.shadow_rays
+    }
+}
+
+impl AddAssign<&Stats> for Stats {
+    fn add_assign(&mut self, o: &Stats) {
+        self.pixels += o.pixels;
+        self.aa_samples += o.aa_samples;
+        self.primary_rays += o.primary_rays;
+        self.reflected_rays += o.reflected_rays;
+        self.refracted_rays += o.refracted_rays;
+        self.shadow_rays += o.shadow_rays;
+        self.bailouts += o.bailouts;
+        for i in 0..N_SHAPES {
+            self.tests[i] += o.tests[i];
+            self.hits[i] += o.hits[i];
+        }
+    }
+}

@@ -1,0 +1,219 @@
+//! Ray recursion (§2.3–§2.6, §5): trace-level and ADC bailout, nearest hit, the
+//! background for escaping rays, and the reflected and refracted child rays with the
+//! interior bookkeeping. Surface shading itself is in [`crate::shading`].
+
+use crate::colour::Rgb;
+use crate::interior::InteriorList;
+use crate::lighting::Light;
+use crate::math::{Ray, Vec3};
+use crate::shapes::Hit;
+use crate::stats::{RayKind, Stats};
+use crate::world::{Visibility, World};
+use lang::ast::Finish;
+
+/// Every ray ignores hits closer than this (POV-Ray's `MIN_ISECT_DEPTH`).
+pub const MIN_ISECT_DEPTH: f64 = 1e-4;
+pub(crate) const EPSILON: f64 = 1e-10;
+
+/// A traced colour: RGB plus the transmit channel that becomes alpha.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TraceColour {
+    pub rgb: Rgb,
+    pub t: f64,
+}
+
+/// What a ray carries besides its geometry.
+#[derive(Clone, Copy, Debug)]
+pub struct RayState {
+    /// Trace level of the surface that spawned this ray (0 for primary rays).
+    pub level: u32,
+    /// ADC weight.
+    pub weight: f64,
+    pub vis: Visibility,
+    pub interiors: InteriorList,
+    /// Escaping rays give transparency (primary and refracted rays with `+UA`).
+    pub alpha_bg: bool,
+}
+
+/// Where a child ray leaves a surface: the finish that spawned it, the point, the
+/// (layer) normal it is mirrored or bent about, the raw geometric normal facing the
+/// incoming ray, and its ADC weight.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Bounce<'a> {
+    pub finish: &'a Finish,
+    pub point: Vec3,
+    pub normal: Vec3,
+    pub raw: Vec3,
+    pub weight: f64,
+}
+
+/// Per-worker tracing context: the world, statistics and reusable scratch space.
+pub struct Tracer<'w> {
+    pub world: &'w World,
+    pub stats: Stats,
+    pub(crate) scratch: Vec<Hit<'w>>,
+    /// Area-light sample cache (§9.6), reused between shading points.
+    pub(crate) area_cache: Vec<Option<Rgb>>,
+}
+
+impl<'w> Tracer<'w> {
+    pub fn new(world: &'w World) -> Tracer<'w> {
+        Tracer {
+            world,
+            stats: Stats::default(),
+            scratch: Vec::new(),
+            area_cache: Vec::new(),
+        }
+    }
+
+    /// Traces a camera ray.
+    pub fn primary(&mut self, ray: &Ray, alpha: bool) -> TraceColour {
+        let interiors = if self.world.camera.moving_origin() {
+            self.world.interiors_at(ray.origin)
+        } else {
+            InteriorList::from_ids(&self.world.camera_interiors)
+        };
+        let st = RayState {
+            level: 0,
+            weight: 1.0,
+            vis: Visibility::Image,
+            interiors,
+            alpha_bg: alpha,
+        };
+        self.trace(ray, &st, RayKind::Primary, false)
+    }
+
+    /// TraceRay: black at the level limit or below the ADC weight; otherwise the shaded
+    /// nearest surface or the background. A `continued` ray (pass-through with unchanged
+    /// ior) does not raise the trace level.
+    pub(crate) fn trace(
+        &mut self,
+        ray: &Ray,
+        st: &RayState,
+        kind: RayKind,
+        continued: bool,
+    ) -> TraceColour {
+        self.stats.count_ray(kind);
+        let s = &self.world.settings;
+        if st.level >= s.max_trace_level || st.weight < s.adc_bailout {
+            self.stats.bailouts += 1;
+            return TraceColour::default();
+        }
+        let world = self.world;
+        let hit = world.closest(
+            ray,
+            MIN_ISECT_DEPTH,
+            f64::INFINITY,
+            st.vis,
+            &mut self.stats,
+            &mut self.scratch,
+        );
+        let inner = RayState {
+            level: if continued { st.level } else { st.level + 1 },
+            ..*st
+        };
+        match hit {
+            Some(h) => self.shade(&h, ray, &inner),
+            None => world.sky.colour(ray.dir, st.alpha_bg),
+        }
+    }
+
+    /// ComputeReflection: mirror `ray` about `n`, fixed up against the raw normal so it
+    /// never dives below the geometric surface.
+    pub(crate) fn reflect(&mut self, b: &Bounce, ray: &Ray, st: &RayState) -> Rgb {
+        let (n, raw) = (b.normal, b.raw);
+        let d = ray.dir;
+        let mut r = d + n * (-2.0 * d.dot(n));
+        let along_raw = r.dot(raw);
+        if along_raw < 0.0 {
+            if r.dot(n) < 0.0 {
+                r = d + raw * (-2.0 * d.dot(raw));
+            } else {
+                r += raw * (-2.0 * along_raw);
+            }
+        }
+        let nray = Ray::new(b.point, r);
+        let child = RayState {
+            weight: b.weight,
+            vis: Visibility::Reflection,
+            alpha_bg: false,
+            ..*st
+        };
+        let c = self.trace(&nray, &child, RayKind::Reflected, false).rgb;
+        if b.finish.irid > 0.0 {
+            c * self.irid_factor(b.finish, nray.dir, d, n)
+        } else {
+            c
+        }
+    }
+
+    /// ComputeRefraction: the transmitted colour and whether total internal reflection
+    /// happened. `interior` is the hit object's interior id; `b.normal` is the top layer's.
+    pub(crate) fn refract(
+        &mut self,
+        b: &Bounce,
+        interior: u32,
+        ray: &Ray,
+        st: &RayState,
+    ) -> (TraceColour, bool) {
+        let (p, n) = (b.point, b.normal);
+        let interiors = &self.world.interiors;
+        let ior_of = |id: u32| interiors[id as usize].ior;
+        let own = ior_of(interior);
+        let mut list = st.interiors;
+        let eta = match list.last() {
+            None => {
+                list.push(interior);
+                1.0 / own
+            }
+            Some(last) if last == interior => {
+                list.remove(interior);
+                own / list.last().map_or(1.0, ior_of)
+            }
+            Some(last) => {
+                if list.remove(interior) {
+                    1.0
+                } else {
+                    list.push(interior);
+                    ior_of(last) / own
+                }
+            }
+        };
+        let child = RayState {
+            weight: b.weight,
+            interiors: list,
+            ..*st
+        };
+        if (eta - 1.0).abs() < EPSILON {
+            let nray = Ray { origin: p, ..*ray };
+            return (self.trace(&nray, &child, RayKind::Refracted, true), false);
+        }
+        let mut c = ray.dir.dot(n);
+        let local = if c <= 0.0 {
+            c = -c;
+            n
+        } else {
+            -n
+        };
+        let k = 1.0 + eta * eta * (c * c - 1.0);
+        if k < 0.0 {
+            let rgb = self.reflect(b, ray, st);
+            return (TraceColour { rgb, t: 0.0 }, true);
+        }
+        let dir = ray.dir * eta + local * (eta * c - k.sqrt());
+        let nray = Ray::new(p, dir);
+        (self.trace(&nray, &child, RayKind::Refracted, false), false)
+    }
+
+    /// ComputeIridColour's per-channel factor.
+    pub(crate) fn irid_factor(&self, finish: &Finish, l: Vec3, eye: Vec3, n: Vec3) -> Rgb {
+        let phase =
+            std::f64::consts::TAU * finish.irid_thickness * (n.dot(l).abs() + n.dot(eye).abs());
+        let wl = self.world.settings.irid_wavelength;
+        wl.map(|w| 1.0 + finish.irid * (phase / w).cos())
+    }
+
+    pub(crate) fn lights(&self) -> &'w [Light] {
+        &self.world.lights
+    }
+}

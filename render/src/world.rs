@@ -1,0 +1,455 @@
+//! The world: the scene's objects converted to [`Node`] trees with materials and
+//! interiors, the lights, the camera, and a BVH over the bounded top-level objects.
+//! Building it is where unsupported features are found and reported, once each.
+
+use crate::accel::Bvh;
+use crate::camera::Camera;
+use crate::colour::Rgb;
+use crate::interior::InteriorList;
+use crate::lighting::Light;
+use crate::material::Material;
+use crate::math::{Ray, Vec3};
+use crate::shapes::csg::{Csg, CsgKind};
+use crate::shapes::{boxes, cone, cylinder, disc, plane, sphere, torus, triangle};
+use crate::shapes::{Geometry, Hit, Leaf, Node};
+use crate::sky::Sky;
+use crate::stats::Stats;
+use lang::ast::{self, CsgOp, Interior, ObjectFlags, Scene, Shape};
+use lang::diag::Diagnostic;
+use lang::source::Span;
+use std::collections::HashSet;
+
+/// A top-level object with the visibility flags that select which rays see it.
+#[derive(Clone, Debug)]
+pub struct TopObject {
+    pub node: Node,
+    pub flags: ObjectFlags,
+}
+
+/// Scene-wide settings the tracer consults.
+#[derive(Clone, Debug)]
+pub struct Settings {
+    pub max_trace_level: u32,
+    pub adc_bailout: f64,
+    pub ambient_light: Rgb,
+    pub irid_wavelength: Rgb,
+    /// `Scene::effective_version` (370, 362, …).
+    pub version: u32,
+}
+
+#[derive(Debug)]
+pub struct World {
+    pub objects: Vec<TopObject>,
+    bvh: Bvh,
+    /// Indices into `objects` of the objects the BVH does not hold.
+    unbounded: Vec<u32>,
+    bvh_items: Vec<u32>,
+    pub materials: Vec<Material>,
+    pub interiors: Vec<Interior>,
+    pub lights: Vec<Light>,
+    pub camera: Camera,
+    pub sky: Sky,
+    pub settings: Settings,
+    /// Interiors containing the camera, outermost first.
+    pub camera_interiors: Vec<u32>,
+}
+
+/// Which rays an intersection query is for (§12.2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Visibility {
+    /// Primary rays and rays that descend from them through refraction only.
+    Image,
+    /// Rays that passed through a reflection.
+    Reflection,
+    /// Shadow rays.
+    Shadow,
+}
+
+impl Visibility {
+    fn sees(self, f: &ObjectFlags) -> bool {
+        match self {
+            Visibility::Image => !f.no_image,
+            Visibility::Reflection => !f.no_reflection,
+            Visibility::Shadow => !f.no_shadow,
+        }
+    }
+}
+
+/// Collects diagnostics, each message at each location once.
+#[derive(Default)]
+pub struct Warnings {
+    seen: HashSet<(String, Option<Span>)>,
+    pub list: Vec<Diagnostic>,
+}
+
+impl Warnings {
+    pub fn add(&mut self, d: Diagnostic) {
+        if self.seen.insert((d.message.clone(), d.span)) {
+            self.list.push(d);
+        }
+    }
+    /// Adds `ds`, giving those without a location the span `at`.
+    fn absorb(&mut self, ds: Vec<Diagnostic>, at: Option<Span>) {
+        for mut d in ds {
+            d.span = d.span.or(at);
+            self.add(d);
+        }
+    }
+}
+
+/// What a CSG child inherits from its parent.
+#[derive(Clone, Copy)]
+struct Inherit<'a> {
+    texture: &'a [ast::Texture],
+    interior_texture: Option<&'a [ast::Texture]>,
+    interior: Option<u32>,
+    material: Option<u32>,
+}
+
+struct Builder {
+    materials: Vec<Material>,
+    interiors: Vec<Interior>,
+    warnings: Warnings,
+}
+
+impl World {
+    pub fn build(scene: &Scene, width: u32, height: u32) -> (World, Vec<Diagnostic>) {
+        let mut b = Builder {
+            materials: Vec::new(),
+            interiors: vec![Interior::default()],
+            warnings: Warnings::default(),
+        };
+        b.materials
+            .push(Material::compile(&[], None, &mut Vec::new()));
+        let mut cam_warnings = Vec::new();
+        let camera = Camera::new(&scene.camera, width, height, &mut cam_warnings);
+        b.warnings.absorb(cam_warnings, scene.camera.span);
+        let root = Inherit {
+            texture: &[],
+            interior_texture: None,
+            interior: None,
+            material: None,
+        };
+        let mut objects = Vec::new();
+        for o in &scene.objects {
+            b.top_level(o, root, o.flags, &mut objects);
+        }
+        let lights = scene.lights.iter().map(|l| b.light(l)).collect();
+        let mut sky_warnings = Vec::new();
+        let sky = Sky::new(scene, &mut sky_warnings);
+        b.warnings.absorb(sky_warnings, None);
+        let (bounded, unbounded): (Vec<u32>, Vec<u32>) = (0..objects.len() as u32)
+            .partition(|&i| !objects[i as usize].node.bounds().is_unbounded());
+        let boxes: Vec<_> = bounded
+            .iter()
+            .map(|&i| objects[i as usize].node.bounds())
+            .collect();
+        let camera_interiors = objects
+            .iter()
+            .filter_map(|o| {
+                o.node
+                    .leaf_containing(camera.location())
+                    .map(|l| l.interior)
+            })
+            .collect();
+        let g = &scene.global;
+        let world = World {
+            bvh: Bvh::build(&boxes),
+            bvh_items: bounded,
+            unbounded,
+            objects,
+            materials: b.materials,
+            interiors: b.interiors,
+            lights,
+            camera,
+            settings: Settings {
+                max_trace_level: g.max_trace_level.clamp(1, 256),
+                adc_bailout: g.adc_bailout,
+                ambient_light: Rgb::of(&g.ambient_light),
+                irid_wavelength: Rgb::of(&g.irid_wavelength),
+                version: scene.effective_version(),
+            },
+            sky,
+            camera_interiors,
+        };
+        (world, b.warnings.list)
+    }
+
+    /// The interiors containing `p`, in scene order (InitRayContainerState).
+    pub fn interiors_at(&self, p: Vec3) -> InteriorList {
+        let mut list = InteriorList::default();
+        for id in containing(&self.objects, p) {
+            list.push(id);
+        }
+        list
+    }
+
+    /// The nearest hit with distance in `[min_t, max_t)` among objects visible to `vis`.
+    /// `scratch` is reused between calls so that tracing does not allocate.
+    pub fn closest<'w>(
+        &'w self,
+        ray: &Ray,
+        min_t: f64,
+        max_t: f64,
+        vis: Visibility,
+        stats: &mut Stats,
+        scratch: &mut Vec<Hit<'w>>,
+    ) -> Option<Hit<'w>> {
+        let mut best: Option<Hit<'w>> = None;
+        let mut test = |index: u32, limit: f64, best: &mut Option<Hit<'w>>| -> f64 {
+            let obj = &self.objects[index as usize];
+            if !vis.sees(&obj.flags) {
+                return limit;
+            }
+            scratch.clear();
+            obj.node.hits(ray, stats, scratch);
+            let mut limit = limit;
+            for h in scratch.iter() {
+                if h.t >= min_t && h.t < limit {
+                    limit = h.t;
+                    *best = Some(*h);
+                }
+            }
+            limit
+        };
+        let mut limit = max_t;
+        for &i in &self.unbounded {
+            limit = test(i, limit, &mut best);
+        }
+        self.bvh.traverse(ray, limit, |item, lim| {
+            test(self.bvh_items[item as usize], lim, &mut best)
+        });
+        best
+    }
+}
+
+/// Visibility flags of a split union's child: its own plus the union's.
+fn merge_flags(parent: ObjectFlags, child: ObjectFlags) -> ObjectFlags {
+    ObjectFlags {
+        no_shadow: parent.no_shadow || child.no_shadow,
+        no_image: parent.no_image || child.no_image,
+        no_reflection: parent.no_reflection || child.no_reflection,
+        no_radiosity: parent.no_radiosity || child.no_radiosity,
+        ..child
+    }
+}
+
+/// Interior ids of the objects containing `p`.
+fn containing(objects: &[TopObject], p: Vec3) -> impl Iterator<Item = u32> + '_ {
+    objects
+        .iter()
+        .filter_map(move |o| o.node.leaf_containing(p).map(|l| l.interior))
+}
+
+impl Builder {
+    fn light(&mut self, l: &ast::Light) -> Light {
+        if l.area.as_ref().is_some_and(|a| a.jitter) {
+            self.warnings.add(Diagnostic::warning(
+                "area_light jitter is random in POV-Ray and is not reproduced; sampling without jitter",
+                l.span,
+            ));
+        }
+        Light::new(l)
+    }
+
+    fn interior_for(&mut self, obj: &ast::Object, parent: Option<u32>) -> u32 {
+        match parent {
+            // A child that declares nothing shares its parent's interior (POV-Ray's
+            // Post_Process shares the pointer). The interpreter may already have copied the
+            // parent's interior into the child, so an equal value counts as shared too:
+            // the identity matters for the ray's interior list.
+            Some(id)
+                if obj.interior == Interior::default()
+                    || obj.interior == self.interiors[id as usize] =>
+            {
+                id
+            }
+            _ => {
+                if obj.interior.dispersion != 1.0 {
+                    self.warnings.add(Diagnostic::warning(
+                        "interior dispersion is not supported; ignored",
+                        obj.span,
+                    ));
+                }
+                self.interiors.push(obj.interior);
+                self.interiors.len() as u32 - 1
+            }
+        }
+    }
+
+    fn material_for(&mut self, obj: &ast::Object, inh: Inherit) -> u32 {
+        if obj.texture.is_empty() && obj.interior_texture.is_none() {
+            if let Some(m) = inh.material {
+                return m;
+            }
+        }
+        let texture = if obj.texture.is_empty() {
+            inh.texture
+        } else {
+            &obj.texture[..]
+        };
+        let inner = obj.interior_texture.as_deref().or(inh.interior_texture);
+        let mut ws = Vec::new();
+        let m = Material::compile(texture, inner, &mut ws);
+        self.warnings.absorb(ws, obj.span);
+        self.materials.push(m);
+        self.materials.len() as u32 - 1
+    }
+
+    /// What the children of CSG `obj` inherit, with `obj`'s interior and material ids.
+    fn child_inherit<'a>(&mut self, obj: &'a ast::Object, inh: Inherit<'a>) -> Inherit<'a> {
+        let interior = self.interior_for(obj, inh.interior);
+        let material = self.material_for(obj, inh);
+        Inherit {
+            texture: if obj.texture.is_empty() {
+                inh.texture
+            } else {
+                &obj.texture[..]
+            },
+            interior_texture: obj.interior_texture.as_deref().or(inh.interior_texture),
+            interior: Some(interior),
+            material: Some(material),
+        }
+    }
+
+    /// Adds `obj` to the top level. Unclipped unions are replaced by their children
+    /// (POV-Ray's `Split_Unions`): a union's surfaces and inside are exactly its
+    /// children's, and each child then gets its own place in the BVH and its own
+    /// visibility flags (merged with the union's).
+    fn top_level(
+        &mut self,
+        obj: &ast::Object,
+        inh: Inherit,
+        flags: ObjectFlags,
+        out: &mut Vec<TopObject>,
+    ) {
+        if let Shape::Csg {
+            op: CsgOp::Union,
+            children,
+        } = &obj.shape
+        {
+            if obj.clipped_by.is_empty() && !obj.flags.inverse {
+                let child_inh = self.child_inherit(obj, inh);
+                for c in children {
+                    self.top_level(c, child_inh, merge_flags(flags, c.flags), out);
+                }
+                return;
+            }
+        }
+        if let Some(node) = self.node(obj, inh) {
+            out.push(TopObject { node, flags });
+        }
+    }
+
+    fn node(&mut self, obj: &ast::Object, inh: Inherit) -> Option<Node> {
+        let geom = match &obj.shape {
+            Shape::Csg { op, children } => {
+                let child_inh = self.child_inherit(obj, inh);
+                let kids: Vec<Node> = children
+                    .iter()
+                    .filter_map(|c| self.node(c, child_inh))
+                    .collect();
+                if kids.is_empty() {
+                    return None;
+                }
+                let kind = match op {
+                    CsgOp::Union => CsgKind::Union,
+                    CsgOp::Merge => CsgKind::Merge,
+                    CsgOp::Intersection | CsgOp::Difference => CsgKind::Intersection,
+                };
+                return Some(self.finish_node(Node::Csg(Csg::new(kind, kids)), obj));
+            }
+            Shape::Unsupported { keyword } => {
+                self.warnings.add(Diagnostic::warning(
+                    format!("object '{keyword}' is not supported by the renderer; skipped"),
+                    obj.span,
+                ));
+                return None;
+            }
+            // Moved to `Scene::lights` by the interpreter.
+            Shape::Light(_) => return None,
+            other => primitive(other)?,
+        };
+        let interior = self.interior_for(obj, inh.interior);
+        let material = self.material_for(obj, inh);
+        let transform = (!obj.transform.is_identity()).then_some(obj.transform);
+        let mut leaf = Leaf::new(geom, transform, material, interior);
+        leaf.double_illuminate = obj.flags.double_illuminate;
+        Some(self.finish_node(Node::Leaf(Box::new(leaf)), obj))
+    }
+
+    /// Applies `inverse` and `clipped_by`.
+    fn finish_node(&mut self, node: Node, obj: &ast::Object) -> Node {
+        let node = if obj.flags.inverse {
+            node.invert()
+        } else {
+            node
+        };
+        let root = Inherit {
+            texture: &[],
+            interior_texture: None,
+            interior: None,
+            material: Some(0),
+        };
+        let clips: Vec<Node> = obj
+            .clipped_by
+            .iter()
+            .filter_map(|c| self.node(c, root))
+            .collect();
+        node.clip(clips)
+    }
+}
+
+/// The geometry of a non-CSG shape; `None` for degenerate triangles.
+fn primitive(shape: &Shape) -> Option<Geometry> {
+    Some(match *shape {
+        Shape::Sphere { center, radius } => Geometry::Sphere(sphere::Sphere {
+            centre: center,
+            radius,
+        }),
+        Shape::Plane { normal, distance } => Geometry::Plane(plane::Plane {
+            normal: normal.normalize(),
+            distance,
+        }),
+        Shape::Box { min, max } => Geometry::Box(boxes::BoxShape {
+            min: min.min(max),
+            max: min.max(max),
+        }),
+        Shape::Cylinder {
+            base,
+            cap,
+            radius,
+            open,
+        } => Geometry::Cylinder(cylinder::Cylinder::new(base, cap, radius, open)),
+        Shape::Cone {
+            base,
+            base_radius,
+            cap,
+            cap_radius,
+            open,
+        } => {
+            if (base_radius - cap_radius).abs() < 1e-10 {
+                Geometry::Cylinder(cylinder::Cylinder::new(base, cap, base_radius, open))
+            } else {
+                Geometry::Cone(cone::Cone::new(base, base_radius, cap, cap_radius, open))
+            }
+        }
+        Shape::Torus { major, minor, .. } => Geometry::Torus(torus::Torus { major, minor }),
+        Shape::Disc {
+            center,
+            normal,
+            radius,
+            hole_radius,
+        } => Geometry::Disc(disc::Disc::new(center, normal, radius, hole_radius)),
+        Shape::Triangle { a, b, c } => Geometry::Triangle(triangle::Triangle::new(a, b, c)?),
+        Shape::SmoothTriangle {
+            a,
+            na,
+            b,
+            nb,
+            c,
+            nc,
+        } => Geometry::SmoothTriangle(triangle::SmoothTriangle::new([a, b, c], [na, nb, nc])?),
+        Shape::Csg { .. } | Shape::Light(_) | Shape::Unsupported { .. } => return None,
+    })
+}
