@@ -4,6 +4,7 @@ image is kept under a key that covers everything that could change it."""
 from __future__ import annotations
 
 import hashlib
+import json
 import os
 import tempfile
 from dataclasses import dataclass
@@ -53,10 +54,12 @@ class ReferenceCache:
         return self.directory / f"{scene.stem}-{key}.png"
 
     def get(self, scene: Path, settings: RenderSettings) -> tuple[Path, RenderResult]:
-        """The cached reference for ``scene``, rendering it first when absent."""
+        """The cached reference for ``scene``, rendering it first when absent. The render
+        time is kept beside the image, so that a cached reference still has one."""
         target = self.path_for(scene, settings)
+        timing = target.with_suffix(".json")
         if target.is_file():
-            return target, RenderResult.cached()
+            return target, RenderResult.cached(_seconds(timing))
         self.directory.mkdir(parents=True, exist_ok=True)
         # Render beside the target and rename, so a parallel run never sees half a file.
         fd, temp_name = tempfile.mkstemp(suffix=".png", dir=self.directory)
@@ -65,7 +68,15 @@ class ReferenceCache:
         try:
             result = self.renderer.render(scene, temp, settings)
             if result.ok:
+                timing.write_text(json.dumps({"seconds": result.seconds}), encoding="utf-8")
                 temp.replace(target)
         finally:
             temp.unlink(missing_ok=True)
         return target, result
+
+
+def _seconds(timing: Path) -> float:
+    try:
+        return float(json.loads(timing.read_text(encoding="utf-8"))["seconds"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return 0.0

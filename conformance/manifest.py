@@ -8,7 +8,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
-from conformance.defaults import DEFAULT_SIZE, DEFAULT_SSIM
+from conformance.defaults import DEFAULT_SIZE, DEFAULT_SSIM, DEFAULT_WORST_BLOCK
 
 
 class ManifestError(Exception):
@@ -21,10 +21,15 @@ class Scene:
     path: Path
     size: tuple[int, int] = DEFAULT_SIZE
     ssim: float = DEFAULT_SSIM
+    worst_block: float = DEFAULT_WORST_BLOCK
+    switches: tuple[str, ...] = ()
     description: str = ""
     expect_fail: bool = False
     reason: str = ""
     in_manifest: bool = False
+
+    def threshold_text(self) -> str:
+        return f"threshold ssim {self.ssim:g}, worst8x8 {self.worst_block:g}"
 
 
 def parse_size(text: str) -> tuple[int, int]:
@@ -59,19 +64,28 @@ def _scene_from_table(base: Path, name: str, table: object) -> Scene:
     reason = str(table.get("reason", ""))
     if expect == "fail" and not reason:
         raise ManifestError(f'{where}: expect = "fail" needs a reason')
-    ssim = table.get("ssim", DEFAULT_SSIM)
-    if not isinstance(ssim, (int, float)) or not 0.0 <= ssim <= 1.0:
-        raise ManifestError(f"{where}: ssim must be a number in [0, 1]")
+    switches = table.get("switches", [])
+    if not isinstance(switches, list) or not all(isinstance(s, str) for s in switches):
+        raise ManifestError(f'{where}: switches must be a list of strings, e.g. ["+A0.3"]')
     return Scene(
         name=name,
         path=path,
         size=parse_size(str(table.get("size", "{}x{}".format(*DEFAULT_SIZE)))),
-        ssim=float(ssim),
+        ssim=_fraction(table, "ssim", DEFAULT_SSIM, where),
+        worst_block=_fraction(table, "worst_block", DEFAULT_WORST_BLOCK, where),
+        switches=tuple(switches),
         description=str(table.get("description", "")),
         expect_fail=expect == "fail",
         reason=reason,
         in_manifest=True,
     )
+
+
+def _fraction(table: dict, key: str, default: float, where: str) -> float:
+    value = table.get(key, default)
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 <= value <= 1:
+        raise ManifestError(f"{where}: {key} must be a number in [0, 1]")
+    return float(value)
 
 
 def select_scenes(requests: Iterable[str], manifest: list[Scene]) -> list[Scene]:

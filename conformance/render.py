@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from conformance.defaults import POVRAY_INCLUDE_DIR
+from conformance.diagnostics import warnings_in
 
 POVRAY_INSTALL_HINT = (
     "POV-Ray 3.7 is needed for the reference renders but `{exe}` was not found on PATH.\n"
@@ -43,11 +44,16 @@ class RenderSettings:
     height: int
     aa_threshold: float | None = None
     library_paths: tuple[Path, ...] = (POVRAY_INCLUDE_DIR,)
+    clock: float | None = None
+    extra: tuple[str, ...] = ()
 
     def switches(self, scene: Path) -> list[str]:
+        """The switches for ``scene``; ``extra`` (the manifest's) come last and win."""
         aa = "-A" if self.aa_threshold is None else f"+A{self.aa_threshold:g}"
         libs = [f"+L{p}" for p in (scene.parent, *self.library_paths)]
-        return [f"+W{self.width}", f"+H{self.height}", aa, "-D", "-V", "+WT1", *libs]
+        clock = [] if self.clock is None else [f"+K{self.clock:g}"]
+        size = [f"+W{self.width}", f"+H{self.height}"]
+        return [*size, aa, "-D", "-V", "+WT1", *clock, *libs, *self.extra]
 
 
 class Status(enum.Enum):
@@ -66,10 +72,12 @@ class RenderResult:
     seconds: float = 0.0
     console_gist: str = ""
     cache_hit: bool = False
+    warnings: tuple[str, ...] = ()
 
     @classmethod
-    def cached(cls) -> RenderResult:
-        return cls(Status.OK, cache_hit=True)
+    def cached(cls, seconds: float = 0.0) -> RenderResult:
+        """A reference taken from the cache; ``seconds`` is what its render took."""
+        return cls(Status.OK, seconds=seconds, cache_hit=True)
 
     @property
     def ok(self) -> bool:
@@ -98,8 +106,12 @@ class Renderer:
     def name(self) -> str:
         return Path(self.argv[0]).name
 
+    def command(self, scene: Path, output: Path, settings: RenderSettings) -> list[str]:
+        """The command line, to be run in the scene's folder."""
+        return [*self.argv, f"+I{scene.name}", f"+O{output}", *settings.switches(scene)]
+
     def render(self, scene: Path, output: Path, settings: RenderSettings) -> RenderResult:
-        command = [*self.argv, f"+I{scene.name}", f"+O{output}", *settings.switches(scene)]
+        command = self.command(scene, output, settings)
         output.unlink(missing_ok=True)
         started = time.monotonic()
         try:
@@ -130,15 +142,18 @@ class Renderer:
 
 def _classify(code: int, log: bytes, output: Path, seconds: float) -> RenderResult:
     tail = _gist(log)
+    warned = warnings_in(log.decode("utf-8", "replace")) if log else ()
     if code < 0:
-        return RenderResult(Status.CRASH, _signal_name(-code), seconds, tail)
+        return RenderResult(Status.CRASH, _signal_name(-code), seconds, tail, warnings=warned)
     if code == _RUST_PANIC_STATUS:
-        return RenderResult(Status.CRASH, "panic, exit status 101", seconds, tail)
+        detail = "panic, exit status 101"
+        return RenderResult(Status.CRASH, detail, seconds, tail, warnings=warned)
     if code != 0:
-        return RenderResult(Status.FAILED, f"exit status {code}", seconds, tail)
+        detail = f"exit status {code}"
+        return RenderResult(Status.FAILED, detail, seconds, tail, warnings=warned)
     if not output.is_file():
-        return RenderResult(Status.NO_IMAGE, str(output), seconds, tail)
-    return RenderResult(Status.OK, "", seconds)
+        return RenderResult(Status.NO_IMAGE, str(output), seconds, tail, warnings=warned)
+    return RenderResult(Status.OK, "", seconds, warnings=warned)
 
 
 def _signal_name(number: int) -> str:

@@ -77,7 +77,9 @@ def test_cache_renders_once(tmp_path: Path, picture: Path) -> None:
     assert result.cache_hit and second == first
     assert first.read_bytes() == picture.read_bytes()
     assert len(calls(fake)) == 1
-    assert sorted(p.name for p in (tmp_path / "cache").iterdir()) == [first.name]
+    timing = first.with_suffix(".json").name
+    assert sorted(p.name for p in (tmp_path / "cache").iterdir()) == sorted([first.name, timing])
+    assert second_result_time(cache, scene) > 0
 
 
 def test_failed_reference_is_not_cached(tmp_path: Path) -> None:
@@ -87,3 +89,10 @@ def test_failed_reference_is_not_cached(tmp_path: Path) -> None:
     _, result = cache.get(scene, SETTINGS)
     assert not result.ok
     assert list((tmp_path / "cache").iterdir()) == []
+
+
+def second_result_time(cache: ReferenceCache, scene: Path) -> float:
+    """The render time a cache hit reports (kept from the render that filled it)."""
+    _, result = cache.get(scene, SETTINGS)
+    assert result.cache_hit
+    return result.seconds

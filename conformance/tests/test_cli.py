@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -62,11 +63,22 @@ def test_matching_candidate_exits_zero_and_writes_report(
     assert "1 passed, 0 failed" in out
     assert {
         "index.html",
+        "report.json",
+        "summary.md",
         "summary.tsv",
+        "ssim_distribution.png",
+        "time_ratio.png",
         "tiny.reference.png",
         "tiny.candidate.png",
-        "tiny.diff.png",
+        "tiny.difference.png",
+        "tiny.ssim.png",
+        "tiny.flip.png",
     } <= {p.name for p in report.iterdir()}
+    data = json.loads((report / "report.json").read_text())
+    (scene,) = data["scenes"]
+    assert scene["metrics"]["ssim"] == 1.0 and scene["passed"]
+    assert set(data["figures"]) == {"ssim_distribution", "time_ratio"}
+    assert "+Itiny.pov" in scene["commands"]["candidate"]
 
 
 def test_crashing_candidate_exits_one(
@@ -74,7 +86,20 @@ def test_crashing_candidate_exits_one(
 ) -> None:
     crash = fake_renderer(tmp_path / "cand", "povrs", "segfault")
     assert run(tmp_path, make_corpus(tmp_path), crash) == 1
-    assert "CRASH   tiny povrs crashed (SIGSEGV)" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "CRASH   tiny povrs crashed (SIGSEGV)" in out
+    assert "Traceback" not in out
+
+
+def test_only_manifest_scenes_decide_the_exit_status(
+    tmp_path: Path, fake_povray: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    folder = tmp_path / "loose"
+    folder.mkdir()
+    (folder / "ball.pov").write_text(TINY_SCENE)
+    crash = fake_renderer(tmp_path / "cand", "povrs", "segfault")
+    assert run(tmp_path, make_corpus(tmp_path), crash, "--size", "64x48", str(folder)) == 0
+    assert "CRASH   loose/ball" in capsys.readouterr().out
 
 
 def test_expected_failure_exits_zero(
@@ -97,7 +122,7 @@ def test_loose_pov_files_are_scored_in_parallel(
     args = ("--size", "64x48", "--jobs", "2", str(folder))
     assert run(tmp_path, manifest, fake_povray, *args) == 0
     out = capsys.readouterr().out
-    assert out.index("PASS    loose/ball") < out.index("PASS    loose/cube")
+    assert "PASS    loose/ball" in out and "PASS    loose/cube" in out
     assert "2 passed, 0 failed" in out
 
 

@@ -7,8 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conformance.defaults import DEFAULT_SSIM
-from conformance.metrics import compare, load_rgb, save_rgb, worst_block
+from conformance.defaults import DEFAULT_SSIM, DEFAULT_WORST_BLOCK
+from conformance.metrics import compare, compare_full, load_rgb, save_rgb, worst_block
 from conformance.tests.fakes import pattern_image
 
 
@@ -19,6 +19,24 @@ def test_identical_images_score_one() -> None:
     assert m.worst_block_ssim == pytest.approx(1.0, abs=1e-12)
     assert m.pct_off == 0.0
     assert m.mae == 0.0
+    assert m.flip == 0.0
+
+
+def test_noise_falls_below_both_thresholds() -> None:
+    image = pattern_image(160, 120)
+    noise = np.random.default_rng(7).normal(0.0, 0.05, image.shape).astype(np.float32)
+    m = compare(image, np.clip(image + noise, 0.0, 1.0))
+    assert m.ssim < DEFAULT_SSIM
+    assert m.worst_block_ssim < DEFAULT_WORST_BLOCK
+    assert m.flip > 0.01
+
+
+def test_maps_have_the_image_shape() -> None:
+    image = pattern_image()
+    full = compare_full(image, np.roll(image, 2, axis=0))
+    assert full.ssim_map.shape == image.shape[:2]
+    assert full.flip_map.shape == image.shape
+    assert full.ssim_map.min() < 0.9 and full.metrics.flip > 0.0
 
 
 def test_shifted_image_falls_below_threshold() -> None:

@@ -338,6 +338,8 @@ pub struct Object {
     /// their own; after post-processing every leaf has at least one layer.
     pub texture: Vec<Texture>,
     pub interior_texture: Option<Vec<Texture>>,
+    /// Every object has one (POV-Ray's `Post_Process`); a CSG child that was given none
+    /// (or only the default one) has the parent's.
     pub interior: Interior,
     pub flags: ObjectFlags,
     pub clipped_by: Vec<Object>,

@@ -162,6 +162,30 @@ fn render_pov(d: &Diagnostic, sources: &SourceMap) -> String {
     wrap80(&line)
 }
 
+/// The `#debug` stream on stderr, wrapped like POV-Ray's console: text is held until a line
+/// is complete, then printed wrapped at 80 columns.
+#[derive(Debug, Default)]
+pub struct DebugConsole {
+    pending: String,
+}
+
+impl DebugConsole {
+    pub fn write(&mut self, text: &str) {
+        self.pending.push_str(text);
+        while let Some(i) = self.pending.find('\n') {
+            eprintln!("{}", wrap80(&self.pending[..i]));
+            self.pending.drain(..=i);
+        }
+    }
+    /// Prints an unfinished last line.
+    pub fn flush(&mut self) {
+        if !self.pending.is_empty() {
+            eprintln!("{}", wrap80(&self.pending));
+            self.pending.clear();
+        }
+    }
+}
+
 /// POV-Ray's console wrapping: a line that reaches 80 characters breaks at the last
 /// whitespace within its final 20 characters (else at 80), and the break character starts
 /// the continuation line.

@@ -35,6 +35,8 @@ pub enum Op {
     Max(u8),
     /// Call another user function with the top `n` values as arguments.
     Call(Arc<Function>, u8),
+    /// Component `k` of a spline at the top value (`S(t).y`).
+    Spline(Arc<crate::spline::Spline>, u8),
 }
 
 /// A compiled function of `params.len()` float arguments.
@@ -77,6 +79,10 @@ impl Function {
             Op::Neg => -pop(s),
             Op::Not => truth(pop(s).abs() <= EPSILON),
             Op::Call1(f) => f(pop(s)),
+            Op::Spline(sp, k) => {
+                let t = pop(s);
+                sp.eval(t).map_or(0.0, |v| v[*k as usize])
+            }
             Op::Ternary => {
                 let (b, a, c) = (pop(s), pop(s), pop(s));
                 if c.abs() > EPSILON {

@@ -20,8 +20,9 @@ pub struct Spline {
     pub entries: Vec<(f64, [f64; 5])>,
     /// The number of terms of the widest entry (2 to 5).
     pub terms: usize,
-    /// Second-derivative coefficients of the natural spline, per entry.
-    natural: Vec<[f64; 5]>,
+    /// Second-derivative coefficients of the natural spline, per entry, computed on first
+    /// use (so a shared spline is evaluated without locking or copying).
+    natural: std::sync::OnceLock<Vec<[f64; 5]>>,
 }
 
 impl Spline {
@@ -30,7 +31,7 @@ impl Spline {
             kind,
             entries: Vec::new(),
             terms: 2,
-            natural: Vec::new(),
+            natural: std::sync::OnceLock::new(),
         }
     }
 
@@ -41,14 +42,14 @@ impl Spline {
             Ok(i) => self.entries[i].1 = value,
             Err(i) => self.entries.insert(i, (par, value)),
         }
-        self.natural.clear();
+        self.natural = std::sync::OnceLock::new();
     }
 
     /// The same entries interpolated another way.
     pub fn with_kind(&self, kind: SplineKind) -> Spline {
         let mut s = self.clone();
         s.kind = kind;
-        s.natural.clear();
+        s.natural = std::sync::OnceLock::new();
         s
     }
 
@@ -66,16 +67,13 @@ impl Spline {
     }
 
     /// The spline's value at `p`; `None` when it has no entries.
-    pub fn eval(&mut self, p: f64) -> Option<[f64; 5]> {
+    pub fn eval(&self, p: f64) -> Option<[f64; 5]> {
         let n = self.entries.len();
         if n == 0 {
             return None;
         }
         if n == 1 {
             return Some(self.entries[0].1);
-        }
-        if self.kind == SplineKind::Natural && self.natural.is_empty() {
-            self.natural = natural_coefficients(&self.entries);
         }
         let i = self.segment_end(p);
         let e = &self.entries;
@@ -89,7 +87,10 @@ impl Spline {
                 _ if i == 0 => e[0].1[k],
                 _ if i >= n => e[n - 1].1[k],
                 SplineKind::Quadratic if n > 2 => quadratic(e, i.max(2) - 1, k, p),
-                SplineKind::Natural => natural(e, &self.natural, i - 1, k, p),
+                SplineKind::Natural => {
+                    let c = self.natural.get_or_init(|| natural_coefficients(e));
+                    natural(e, c, i - 1, k, p)
+                }
                 _ => linear(e, i - 1, k, p),
             };
         }
@@ -197,7 +198,7 @@ mod tests {
 
     #[test]
     fn linear_interpolates_and_clamps() {
-        let mut s = spline(SplineKind::Linear, &[(1.0, 10.0), (0.0, 0.0)]);
+        let s = spline(SplineKind::Linear, &[(1.0, 10.0), (0.0, 0.0)]);
         assert_eq!(s.eval(0.25).unwrap()[0], 2.5);
         assert_eq!(s.eval(-1.0).unwrap()[0], 0.0);
         assert_eq!(s.eval(9.0).unwrap()[0], 10.0);
@@ -206,12 +207,12 @@ mod tests {
     #[test]
     fn cubic_passes_through_inner_points_and_fits_a_line() {
         let pts = [(0.0, 0.0), (1.0, 1.0), (2.0, 2.0), (3.0, 3.0)];
-        let mut s = spline(SplineKind::Cubic, &pts);
+        let s = spline(SplineKind::Cubic, &pts);
         assert!((s.eval(1.5).unwrap()[0] - 1.5).abs() < 1e-12);
         assert_eq!(s.eval(0.5).unwrap()[0], 1.0);
-        let mut q = spline(SplineKind::Quadratic, &[(0.0, 0.0), (1.0, 1.0), (2.0, 4.0)]);
+        let q = spline(SplineKind::Quadratic, &[(0.0, 0.0), (1.0, 1.0), (2.0, 4.0)]);
         assert!((q.eval(1.5).unwrap()[0] - 2.25).abs() < 1e-12);
-        let mut n = spline(SplineKind::Natural, &pts);
+        let n = spline(SplineKind::Natural, &pts);
         assert!((n.eval(2.5).unwrap()[0] - 2.5).abs() < 1e-12);
     }
 }

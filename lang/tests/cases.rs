@@ -73,5 +73,11 @@ mod err {
     use super::err_case;
     cases!(err_case: missing_include, syntax_error, undeclared_ident, macro_arg_count,
         runaway_recursion, unclosed_comment, bad_number, error_directive, unclosed_if,
-        comparison_needs_parens, error_in_include);
+        comparison_needs_parens, error_in_include, unterminated_string, bad_directive,
+        array_out_of_range, array_uninitialized, string_in_expression, float_expected,
+        string_expected, unclosed_macro, unclosed_paren, too_many_macro_args,
+        uninitialized_macro_arg, include_recursion, nested_macro_error, fopen_missing,
+        else_without_if, stray_end, function_syntax, function_unknown_call, function_arg_count,
+        keyword_as_name, bad_exponent, vector_component, builtin_arg_count, version_string,
+        divide_by_zero, while_unclosed);
 }

@@ -166,3 +166,18 @@ fn camera_errors_and_warnings() {
         .iter()
         .any(|m| m.starts_with("Camera vectors are not perpendicular.")));
 }
+
+#[test]
+fn before_3_5_items_apply_in_written_order() {
+    // `angle` uses the `right` of the moment: the default 1.33, not the later x*2.
+    let c = camera("#version 3.1;\ncamera { angle 90 right x*2 }");
+    close(c.direction, Vec3::Z * 0.665);
+    close(c.right, Vec3::X * 2.0);
+    // Transforms apply at once, so a later location is not moved.
+    let c = camera("#version 3.1;\ncamera { translate x location <0,0,-5> }");
+    close(c.location, Vec3::new(0.0, 0.0, -5.0));
+    // An identifier may take any item.
+    let c = camera("#version 3.1;\n#declare C = camera { location y }\ncamera { C angle 90 }");
+    close(c.location, Vec3::Y);
+    close(c.direction, Vec3::Z * 0.665);
+}

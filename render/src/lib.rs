@@ -20,6 +20,7 @@ pub mod normal;
 pub mod output;
 pub mod patterns;
 pub mod pigment;
+pub mod queries;
 mod raster;
 mod shading;
 mod shadow;

@@ -7,6 +7,9 @@ use crate::math::Vec3;
 use lang::ast::{self, LightKind};
 
 const EPSILON: f64 = 1e-10;
+/// Area-light grids are capped at this many samples per axis so that the sample cache
+/// stays bounded for absurd inputs.
+const MAX_AREA_SIZE: u32 = 1024;
 
 #[derive(Clone, Debug)]
 enum Cone {
@@ -150,8 +153,10 @@ impl Light {
             area: l.area.as_ref().map(|a| AreaGrid {
                 axis1: a.axis1,
                 axis2: a.axis2,
-                size1: a.size1.max(1),
-                size2: a.size2.max(1),
+                size1: a.size1.clamp(1, MAX_AREA_SIZE),
+                size2: a.size2.clamp(1, MAX_AREA_SIZE),
+                // The AST cannot tell "adaptive 0" from no `adaptive`; POV-Ray's default
+                // level is 100 (full subdivision).
                 adaptive: if a.adaptive == 0 { 100 } else { a.adaptive },
                 circular: a.circular,
                 orient: a.orient,

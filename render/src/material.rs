@@ -70,6 +70,12 @@ fn compile_layers(texture: &[ast::Texture], warnings: &mut Vec<Diagnostic>) -> V
     texture
         .iter()
         .map(|t| {
+            if t.finish.irid > 0.0 && t.finish.irid_turbulence != 0.0 {
+                warnings.push(Diagnostic::warning(
+                    "irid turbulence needs POV-Ray's noise, which is not supported; ignored",
+                    None,
+                ));
+            }
             if t.finish.crand > 0.0 {
                 warnings.push(Diagnostic::warning(
                     "finish crand is not supported; ignored",

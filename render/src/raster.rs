@@ -115,9 +115,10 @@ impl Sample {
     fn of(c: TraceColour) -> Sample {
         Sample { rgb: c.rgb, t: c.t }
     }
-    /// Σ|Δ| over r, g, b and transmit after the AA gamma encoding.
-    fn distance(&self, o: &Sample) -> f64 {
-        let e = |v: f64| v.max(0.0).powf(1.0 / AA_GAMMA);
+    /// Σ|Δ| over r, g, b and transmit after the AA gamma encoding (working gamma
+    /// decoded first, then encoded with gamma 2.5).
+    fn distance(&self, o: &Sample, working_gamma: f64) -> f64 {
+        let e = |v: f64| v.max(0.0).powf(working_gamma / AA_GAMMA);
         (e(self.rgb.r) - e(o.rgb.r)).abs()
             + (e(self.rgb.g) - e(o.rgb.g)).abs()
             + (e(self.rgb.b) - e(o.rgb.b)).abs()
@@ -127,6 +128,7 @@ impl Sample {
 
 struct AaParams {
     threshold: f64,
+    working_gamma: f64,
     depth: u32,
     jitter: f64,
     alpha: bool,
@@ -142,6 +144,7 @@ fn render_aa(
     let depth = opts.aa_depth.clamp(1, 9);
     let p = AaParams {
         threshold: threshold.clamp(0.0, 1.0),
+        working_gamma: world.settings.working_gamma,
         depth,
         jitter: if opts.jitter {
             opts.jitter_amount.clamp(0.0, 1.0) / depth as f64
@@ -214,8 +217,8 @@ fn aa_block(tr: &mut Tracer, b: Region, p: &AaParams) -> Vec<Sample> {
             px[at(i, j)] = Sample::of(sample(tr, x, y, p.alpha));
             tr.stats.pixels += 1;
             let (l, t, c) = (at(i - 1, j), at(i, j - 1), at(i, j));
-            let left_diff = px[l].distance(&px[c]) >= p.threshold;
-            let top_diff = px[t].distance(&px[c]) >= p.threshold;
+            let left_diff = px[l].distance(&px[c], p.working_gamma) >= p.threshold;
+            let top_diff = px[t].distance(&px[c], p.working_gamma) >= p.threshold;
             if left_diff && !done[l] {
                 px[l] = supersample(tr, x - 1.0, y, px[l], p);
                 done[l] = true;

@@ -125,3 +125,25 @@ impl AddAssign<&Stats> for Stats {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn counts_add_up_across_workers() {
+        let mut a = Stats::default();
+        a.count_ray(RayKind::Primary);
+        a.count_test(ShapeKind::Sphere, true);
+        let mut b = Stats::default();
+        b.count_ray(RayKind::Shadow);
+        b.count_test(ShapeKind::Sphere, false);
+        b.count_test(ShapeKind::Plane, true);
+        a += &b;
+        assert_eq!(a.total_rays(), 2);
+        assert_eq!(
+            a.per_shape(),
+            [(ShapeKind::Sphere, 2, 1), (ShapeKind::Plane, 1, 1)]
+        );
+    }
+}

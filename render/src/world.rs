@@ -35,6 +35,8 @@ pub struct Settings {
     pub irid_wavelength: Rgb,
     /// `Scene::effective_version` (370, 362, …).
     pub version: u32,
+    /// `assumed_gamma` (1 when absent): antialiasing compares colours after decoding it.
+    pub working_gamma: f64,
 }
 
 #[derive(Debug)]
@@ -168,6 +170,7 @@ impl World {
                 ambient_light: Rgb::of(&g.ambient_light),
                 irid_wavelength: Rgb::of(&g.irid_wavelength),
                 version: scene.effective_version(),
+                working_gamma: g.assumed_gamma.unwrap_or(1.0),
             },
             sky,
             camera_interiors,
@@ -221,6 +224,23 @@ impl World {
         });
         best
     }
+}
+
+/// The geometry of one object on its own (materials and warnings discarded), for
+/// parse-time queries.
+pub fn object_node(obj: &ast::Object) -> Option<Node> {
+    let mut b = Builder {
+        materials: vec![Material::compile(&[], None, &mut Vec::new())],
+        interiors: vec![Interior::default()],
+        warnings: Warnings::default(),
+    };
+    let root = Inherit {
+        texture: &[],
+        interior_texture: None,
+        interior: None,
+        material: Some(0),
+    };
+    b.node(obj, root)
 }
 
 /// Visibility flags of a split union's child: its own plus the union's.

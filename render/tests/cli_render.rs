@@ -218,3 +218,19 @@ fn unwritable_output_is_an_error() {
     );
     assert_eq!(s.files(), ["tiny.pov"]);
 }
+
+#[test]
+fn object_queries_work_at_parse_time() {
+    // The command line installs the renderer's geometry for min_extent and inside.
+    let s = Scratch::new("queries");
+    s.write(
+        "q.pov",
+        "#version 3.7;\n#declare S = sphere { <1, 2, 3>, 1 }\n\
+         #declare Lo = min_extent(S);\n\
+         #if (Lo.x != 0 | Lo.y != 1 | Lo.z != 2) #error \"min_extent\" #end\n\
+         #if (!inside(S, <1, 2, 3>)) #error \"inside\" #end\n\
+         sphere { 0, 1 }\n",
+    );
+    let run = s.povrs(&["check", "q.pov"]);
+    assert_eq!(run.code, Some(0), "{run:?}");
+}

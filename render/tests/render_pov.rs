@@ -16,8 +16,15 @@ fn scene_file(name: &str, text: &str) -> PathBuf {
 
 fn render_text(name: &str, text: &str, w: u32, h: u32) -> (render::RenderResult, OutputGamma) {
     let out = lang::parse_file(&scene_file(name, text), &ParseOptions::default());
-    let scene = out.scene.unwrap_or_else(|| panic!("parse failed: {:?}", out.diagnostics));
-    let opts = RenderOptions { width: w, height: h, threads: 2, ..RenderOptions::default() };
+    let scene = out
+        .scene
+        .unwrap_or_else(|| panic!("parse failed: {:?}", out.diagnostics));
+    let opts = RenderOptions {
+        width: w,
+        height: h,
+        threads: 2,
+        ..RenderOptions::default()
+    };
     (render(&scene, &opts), OutputGamma::for_scene(&scene))
 }
 
@@ -46,7 +53,9 @@ fn lit_sphere_on_a_plane_casts_a_shadow() {
     assert!(r.warnings.is_empty(), "{:?}", r.warnings);
     // The light is behind the sphere, so its shadow falls towards the camera: somewhere
     // below the sphere in the centre column the plane shows only ambient 0.1.
-    let darkest = (36..48).map(|y| r.image.get(32, y).r).fold(f32::MAX, f32::min);
+    let darkest = (36..48)
+        .map(|y| r.image.get(32, y).r)
+        .fold(f32::MAX, f32::min);
     assert!((darkest - 0.1).abs() < 1e-6, "{darkest}");
     // The sphere in the middle of the image is red.
     let mid = r.image.get(32, 20);
@@ -59,7 +68,11 @@ fn png_is_written_atomically_next_to_the_target() {
     let text = "#version 3.7; camera { location -z } sphere { 0, 0.5 pigment { rgb 1 } }";
     let (r, g) = render_text("png.pov", text, 8, 6);
     let path = scene_file("out.png", "");
-    let png = PngOptions { gamma: g, bits: 16, alpha: true };
+    let png = PngOptions {
+        gamma: g,
+        bits: 16,
+        alpha: true,
+    };
     render::output::write_png(&r.image, &path, &png).unwrap();
     let dir = path.parent().unwrap();
     let leftovers: Vec<_> = std::fs::read_dir(dir)

@@ -134,7 +134,8 @@ pub fn lex(file: FileId, text: &str) -> Lexed {
         file,
         src: text.as_bytes(),
         text,
-        pos: 0,
+        // A UTF-8 byte-order mark is not part of the scene.
+        pos: if text.starts_with('\u{feff}') { 3 } else { 0 },
         names: HashMap::new(),
     };
     let mut tokens = Vec::with_capacity(text.len() / 4);
@@ -304,7 +305,7 @@ impl<'a> Lexer<'a> {
         let mut out = String::new();
         loop {
             let Some(&c) = self.src.get(self.pos) else {
-                return Err(self.err("No end quote for this string.", start, start + 1));
+                return Err(self.err("No end quote for string.", start, start + 1));
             };
             match c {
                 b'"' => {
@@ -324,7 +325,7 @@ impl<'a> Lexer<'a> {
                         ))
                     }
                     _ if self.pos + 1 >= self.src.len() => {
-                        return Err(self.err("No end quote for this string.", start, start + 1))
+                        return Err(self.err("No end quote for string.", start, start + 1))
                     }
                     _ => {
                         // Keep the pair; the character after the backslash never ends the
@@ -379,6 +380,11 @@ mod tests {
         use TokenKind::Float as F;
         let k = kinds(".5 5. 1e2 2.5E-1 3 1.e1");
         assert_eq!(k[..6], [F(0.5), F(5.0), F(100.0), F(0.25), F(3.0), F(10.0)]);
+    }
+
+    #[test]
+    fn byte_order_mark_is_skipped() {
+        assert_eq!(kinds("\u{feff}a")[0], TokenKind::Ident(Rc::from("a")));
     }
 
     #[test]

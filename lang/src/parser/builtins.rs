@@ -166,14 +166,14 @@ impl Parser {
             "sqrt" => {
                 let [a] = self.floats()?;
                 if a < 0.0 {
-                    return Err(self.domain_error("Domain error in sqrt: negative argument.", span));
+                    return Err(self.domain_error(&format!("sqrt of negative number {a:.6}"), span));
                 }
                 a.sqrt()
             }
             "ln" | "log" => {
                 let [a] = self.floats()?;
                 if a <= 0.0 {
-                    let msg = format!("{kw} of negative number or zero.");
+                    let msg = format!("{kw} of negative number {a:.6}");
                     return Err(self.domain_error(&msg, span));
                 }
                 if kw == "ln" {
@@ -230,7 +230,7 @@ impl Parser {
                 self.expect_punct(",")?;
                 let b = self.parse_string()?;
                 self.expect_punct(")")?;
-                a.cmp(&b) as i32 as f64
+                c_strcmp(&a, &b) as f64
             }
             "vdot" | "vlength" => return self.vector_scalar(kw).map(Some),
             "defined" => {
@@ -392,6 +392,16 @@ impl Parser {
     }
 }
 
+/// C's `strcmp`: the difference of the first differing bytes (a string's end counts as 0).
+fn c_strcmp(a: &str, b: &str) -> i32 {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    let at = |s: &[u8], i: usize| s.get(i).copied().unwrap_or(0) as i32;
+    (0..a.len().max(b.len()))
+        .map(|i| at(a, i) - at(b, i))
+        .find(|&d| d != 0)
+        .unwrap_or(0)
+}
+
 /// C's `atof`: the longest leading float of `s` (0 when there is none).
 fn leading_float(s: &str) -> f64 {
     let s = s.trim_start();
@@ -411,6 +421,13 @@ mod tests {
         let r = axis_rotate(Vec3::X, Vec3::Y, 90.0);
         let q = Transform::rotate(Vec3::new(0.0, 90.0, 0.0)).direction(Vec3::X);
         assert!((r - q).length() < 1e-12, "{r:?} {q:?}");
+    }
+
+    #[test]
+    fn strcmp_is_c_strcmp() {
+        assert_eq!(c_strcmp("a", "abc"), -98);
+        assert_eq!(c_strcmp("abc", "abd"), -1);
+        assert_eq!(c_strcmp("abc", "abc"), 0);
     }
 
     #[test]

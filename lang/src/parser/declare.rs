@@ -227,7 +227,7 @@ impl Parser {
             ));
         };
         let Some(i) = a.flat_index(idx) else {
-            return Err(self.error("Array subscript out of range.", at));
+            return Err(self.error("Array subscript out of range", at));
         };
         a.set(i, v);
         Ok(())
@@ -257,7 +257,7 @@ pub(super) fn take_ident_value(p: &mut Parser) -> PResult<Value> {
         unreachable!("checked above")
     };
     match a.flat_index(&idx) {
-        None => Err(p.error("Array subscript out of range.", t.span)),
+        None => Err(p.error("Array subscript out of range", t.span)),
         Some(i) => match &a.items[i] {
             Some(v) => Ok(v.clone()),
             None => Err(p.error("Attempt to access uninitialized array element.", t.span)),

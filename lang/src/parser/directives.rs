@@ -28,7 +28,7 @@ impl Parser {
             "else" | "elseif" => self.dir_else(span, kw),
             "end" => self.dir_end(span),
             "switch" => self.dir_switch(span),
-            "case" | "range" => self.dir_case(span, kw),
+            "case" | "range" => self.dir_case(span),
             "break" => self.dir_break(span),
             "while" => self.dir_while(span),
             "for" => self.dir_for(span),
@@ -82,8 +82,8 @@ impl Parser {
                         span,
                     );
                 }
-                if self.echo_debug {
-                    eprint!("{text}");
+                if let Some(c) = &mut self.console {
+                    c.write(&text);
                 }
                 self.debug_log.push_str(&text);
             }

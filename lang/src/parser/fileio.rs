@@ -136,7 +136,12 @@ impl Parser {
         self.expect_punct("(")?;
         let (name, span) = self.file_ident()?;
         let mut out = String::new();
-        while self.eat_punct(",")? {
+        // Commas between items are optional, as in POV-Ray (`#write(F "a" X)`).
+        loop {
+            while self.eat_punct(",")? {}
+            if self.peek_is_punct(")")? {
+                break;
+            }
             if self.peek_is_string()? {
                 out.push_str(&self.parse_string()?);
             } else {

@@ -91,7 +91,14 @@ impl Parser {
             }
         }
         f.pos = f.end;
-        Err(self.error(format!("No matching #end for this #{what}."), open))
+        Err(self.no_end(what, open))
+    }
+
+    /// POV-Ray's "End of file reached but #end expected.", pointing at the open block.
+    pub(crate) fn no_end(&self, what: &str, open: Span) -> Box<crate::diag::Diagnostic> {
+        let mut d = self.error("End of file reached but #end expected.", open);
+        d.help = Some(format!("this #{what} has no matching #end"));
+        d
     }
 
     /// `( full-expression )` as a truth value.
@@ -168,16 +175,13 @@ impl Parser {
                 Ok(())
             }
             Some(Cond::Switch { .. }) if kw == "else" => Ok(()),
-            _ => Err(self.error(format!("#{kw} without matching #if."), span)),
+            _ => Err(self.error(format!("Mis-matched '#{kw}'."), span)),
         }
     }
 
     pub(crate) fn dir_end(&mut self, span: Span) -> PResult<()> {
         match self.stream.top().conds.pop() {
-            None => Err(self.error(
-                "#end without matching #if, #while, #for, #switch or #macro.",
-                span,
-            )),
+            None => Err(self.error("Mis-matched '#end'.", span)),
             Some(Cond::If { .. } | Cond::Switch { .. }) => Ok(()),
             Some(Cond::While { span, cond_pos }) => {
                 self.stream.top().pos = cond_pos;
@@ -326,9 +330,9 @@ impl Parser {
 
     /// `#case`/`#range` met while running a clause: C-style fall-through, the condition is
     /// skipped without being evaluated.
-    pub(crate) fn dir_case(&mut self, span: Span, kw: &str) -> PResult<()> {
+    pub(crate) fn dir_case(&mut self, span: Span) -> PResult<()> {
         if !matches!(self.stream.top().conds.last(), Some(Cond::Switch { .. })) {
-            return Err(self.error(format!("#{kw} without matching #switch."), span));
+            return Err(self.error("Mis-matched '#case' or '#range'.", span));
         }
         self.expect_punct("(")?;
         let mut depth = 1;
@@ -361,7 +365,7 @@ impl Parser {
                 self.pop_frame();
                 Ok(())
             }
-            None => Err(self.error("#break outside #switch, #while, #for or macro.", span)),
+            None => Err(self.error("Invalid context for #break", span)),
         }
     }
 }

@@ -109,6 +109,12 @@ impl Parser {
         if self.peek_is_keyword("transform")? {
             return self.transform_function(span);
         }
+        if self.peek_is_keyword("spline")? {
+            // A spline function is called like the spline itself.
+            let s = self.parse_spline()?;
+            self.expect_punct("}")?;
+            return Ok(s);
+        }
         let unsupported = ["pattern", "internal", "pigment", "transform", "spline"];
         if matches!(self.peek()?.kind, TokenKind::Keyword(k) if unsupported.contains(&k)) {
             self.skip_block()?;
@@ -396,6 +402,15 @@ impl Parser {
                 b.code.push(Op::Call(f, n as u8));
                 Ok(())
             }
+            Some(Value::Spline(s)) => {
+                self.next()?;
+                if self.fn_args(b)? != 1 {
+                    return Err(self.error("A spline takes one argument in a function.", span));
+                }
+                let k = self.fn_component(s.terms)?;
+                b.code.push(Op::Spline(s, k));
+                Ok(())
+            }
             Some(Value::Unsupported { kind: "function" }) => {
                 self.next()?;
                 self.fn_args(b)?;
@@ -415,13 +430,33 @@ impl Parser {
     }
 }
 
+impl Parser {
+    /// `.x`/`.y`/… after a vector-valued call in a function body.
+    fn fn_component(&mut self, terms: usize) -> PResult<u8> {
+        let dot = self.expect_punct(".")?;
+        let t = self.next()?;
+        let k = match t.kind {
+            TokenKind::Keyword("x" | "u" | "red") => 0,
+            TokenKind::Keyword("y" | "v" | "green") => 1,
+            TokenKind::Keyword("z" | "blue") => 2,
+            TokenKind::Keyword("t" | "filter") => 3,
+            TokenKind::Keyword("transmit") => 4,
+            _ => return Err(self.error("Expected a vector component after '.'.", t.span)),
+        };
+        if k >= terms {
+            return Err(self.error("Bad operands for period operator.", dot));
+        }
+        Ok(k as u8)
+    }
+}
+
 /// Where the code of the last complete operand on the stack starts (by stack depth).
 fn last_operand_start(code: &[Op]) -> usize {
     let mut need = 1i32;
     for (i, op) in code.iter().enumerate().rev() {
         let (pops, pushes) = match op {
             Op::Const(_) | Op::Arg(_) => (0, 1),
-            Op::Neg | Op::Not | Op::Call1(_) => (1, 1),
+            Op::Neg | Op::Not | Op::Call1(_) | Op::Spline(..) => (1, 1),
             Op::Ternary => (3, 1),
             Op::Select4 => (4, 1),
             Op::Min(n) | Op::Max(n) | Op::Call(_, n) => (*n as i32, 1),

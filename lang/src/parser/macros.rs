@@ -80,9 +80,13 @@ impl Parser {
         self.expect_punct("(")?;
         let mut args = Vec::with_capacity(m.params.len());
         if !self.eat_punct(")")? {
+            // A missing comma is accepted while parameters remain, as in POV-Ray
+            // (`Align_Object(Center_Object(O, x) -y, 0)`).
             loop {
                 args.push(self.macro_arg()?);
-                if !self.eat_punct(",")? {
+                let more = self.eat_punct(",")?
+                    || (args.len() < m.params.len() && !self.peek_is_punct(")")?);
+                if !more {
                     break;
                 }
             }

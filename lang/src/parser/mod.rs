@@ -18,6 +18,7 @@
 
 mod builtins;
 mod colour;
+mod datetime;
 mod declare;
 mod directives;
 mod expr;
@@ -69,7 +70,8 @@ pub struct Parser {
     pub(crate) item_hook: ItemHook,
     /// Everything `#debug` printed, in order.
     pub(crate) debug_log: String,
-    pub(crate) echo_debug: bool,
+    /// Where `#debug` text is echoed as it is produced, if anywhere.
+    pub(crate) console: Option<crate::diag::DebugConsole>,
     pub(crate) rand_streams: Vec<u32>,
     pub(crate) expr_depth: u32,
     /// Files opened by `#fopen`, by identifier.
@@ -97,7 +99,7 @@ impl Parser {
             version_set,
             item_hook: crate::scene::parse_declared_item,
             debug_log: String::new(),
-            echo_debug: false,
+            console: None,
             rand_streams: Vec::new(),
             expr_depth: 0,
             files: Default::default(),
@@ -113,7 +115,7 @@ impl Parser {
     }
     /// Whether `#debug` text is also printed to stderr as it is produced.
     pub fn set_echo_debug(&mut self, on: bool) {
-        self.echo_debug = on;
+        self.console = on.then(Default::default);
     }
     /// Everything `#debug` printed so far.
     pub fn debug_output(&self) -> &str {
@@ -286,7 +288,10 @@ impl Parser {
         let at = self.peek()?.span;
         let n = self.parse_numeric()?;
         if n.n > 1 {
-            let at = Span { end: self.last_span().end, ..at };
+            let at = Span {
+                end: self.last_span().end,
+                ..at
+            };
             return Err(self.error("Float expected but vector or color expression found.", at));
         }
         Ok(n.c[0])
@@ -383,7 +388,10 @@ impl Parser {
         &self.diagnostics
     }
     /// Ends parsing: every diagnostic (plus `fatal`, if any) and the source map.
-    pub fn finish(self, fatal: Option<Box<Diagnostic>>) -> (Vec<Diagnostic>, SourceMap) {
+    pub fn finish(mut self, fatal: Option<Box<Diagnostic>>) -> (Vec<Diagnostic>, SourceMap) {
+        if let Some(c) = &mut self.console {
+            c.flush();
+        }
         let mut diags = self.diagnostics;
         diags.extend(fatal.map(|d| *d));
         (diags, self.stream.into_sources())

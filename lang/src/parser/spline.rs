@@ -58,10 +58,14 @@ impl Parser {
         let at = self.next()?.span;
         self.expect_punct("(")?;
         let t = self.float_arg()?;
-        let mut s = s.clone();
+        let other;
+        let mut s = s;
         if self.eat_punct(",")? {
             match self.eat_spline_kind()? {
-                Some(k) => s = s.with_kind(k),
+                Some(k) => {
+                    other = s.with_kind(k);
+                    s = &other;
+                }
                 None => return Err(self.unexpected("spline type")),
             }
         }

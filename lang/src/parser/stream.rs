@@ -220,7 +220,7 @@ impl Parser {
         if let Some(c) = self.stream.top().conds.last() {
             let span = c.span();
             let what = c.name();
-            return Err(self.error(format!("No matching #end for this #{what}."), span));
+            return Err(self.no_end(what, span));
         }
         if self.stream.frames.len() == 1 {
             return Ok(Some(eof));

@@ -162,6 +162,15 @@ fn string_function(p: &mut Parser, k: &str, span: Span) -> PResult<String> {
         }
         "strupr" => Ok(p.parse_string()?.to_uppercase()),
         "strlwr" => Ok(p.parse_string()?.to_lowercase()),
+        "datetime" => {
+            let days = p.float_arg()?;
+            let fmt = if p.eat_punct(",")? {
+                p.parse_string()?
+            } else {
+                super::datetime::DEFAULT_FORMAT.to_string()
+            };
+            Ok(super::datetime::format(days, &fmt))
+        }
         _ => Err(p.error(
             format!("The function '{k}' is not supported by povrs."),
             span,

@@ -356,7 +356,10 @@ fn deeply_nested_string_functions_are_an_error() {
 fn plus_mv_counts_as_a_version_setting() {
     use crate::source::SourceFile;
     let file = SourceFile::new("t.pov".into(), "t.pov".into(), String::new());
-    let opts = ParseOptions { initial_version: Some(3.6), ..Default::default() };
+    let opts = ParseOptions {
+        initial_version: Some(3.6),
+        ..Default::default()
+    };
     let p = super::Parser::new(opts, file);
     assert!(p.version_set() && p.language_version() == 3.6);
     let file = SourceFile::new("t.pov".into(), "t.pov".into(), String::new());
@@ -365,6 +368,21 @@ fn plus_mv_counts_as_a_version_setting() {
 
 #[test]
 fn versions_above_3_7_are_refused() {
-    assert_eq!(error("#version 3.71;"), "Your scene file requires POV-Ray version 3.71 or later!");
+    assert_eq!(
+        error("#version 3.71;"),
+        "Your scene file requires POV-Ray version 3.71 or later!"
+    );
     assert_eq!(debug("#version 3.7; #debug str(version, 0, 2)"), "3.70");
+}
+
+#[test]
+fn spline_functions_are_called_like_splines() {
+    let src = "#declare F = function { spline { linear_spline 0, <0,0>, 1, <2,4> } } #debug vstr(2, F(0.5), \",\", 0, 0)";
+    assert_eq!(debug(src), "1,2");
+}
+
+#[test]
+fn splines_inside_function_bodies() {
+    let src = "#declare S = spline { linear_spline 0, <0,0>, 1, <2,4> } #declare F = function { S(x).y * 10 } #debug str(F(0.5, 0, 0), 0, 0)";
+    assert_eq!(debug(src), "20");
 }

@@ -1,6 +1,7 @@
 //! `camera { … }`: the projection keyword, the vectors and the camera's transforms, resolved
 //! in POV-Ray 3.5+'s fixed order (angle, then look_at with the handedness quirk, then the
-//! orthographic resize, then the transforms) into the final `ast::Camera`.
+//! orthographic resize, then the transforms) into the final `ast::Camera`; scenes with
+//! `#version` below 3.5 get the old in-order behaviour.
 
 use super::tokens::{
     allow_float, close, comma, eat_ident, expected, open, parse_int, peek_keyword,
@@ -47,17 +48,92 @@ impl Default for CameraSpec {
 /// Parses `camera { … }`; the keyword is consumed, `span` is where it was.
 pub fn parse_camera(p: &mut Parser, span: Span) -> PResult<Camera> {
     open(p, "camera")?;
-    if let Some(cam) = eat_ident(p, as_camera)? {
+    let from_ident = eat_ident(p, as_camera)?;
+    let mut cam = if p.language_version() < 3.5 {
+        parse_legacy(p, from_ident.unwrap_or_default())?
+    } else if let Some(cam) = from_ident {
         return parse_camera_id_mods(p, cam);
-    }
-    let mut spec = CameraSpec::default();
-    parse_kind(p, &mut spec)?;
-    while parse_modifier(p, &mut spec)? {}
+    } else {
+        let mut spec = CameraSpec::default();
+        parse_kind(p, &mut spec)?;
+        while parse_modifier(p, &mut spec)? {}
+        resolve(p, &spec, span)?
+    };
     close(p, "camera")?;
-    let mut cam = resolve(p, &spec, span)?;
     cam.span = Some(span);
     warn_if_not_perpendicular(p, &cam, span);
     Ok(cam)
+}
+
+/// Before `#version 3.5` every camera item takes effect where it is written, in order:
+/// `angle` and `look_at` use the vectors as they are at that point, `orthographic`
+/// resizes at once, transforms apply immediately, and an identifier may be modified freely.
+fn parse_legacy(p: &mut Parser, mut cam: Camera) -> PResult<Camera> {
+    let (mut sky, mut look_at) = (Vec3::Y, Vec3::Z);
+    loop {
+        if let Some(t) = parse_transform_item(p)? {
+            apply_transform(&mut cam, &t);
+            continue;
+        }
+        let Some(kw) = peek_keyword(p)? else {
+            return Ok(cam);
+        };
+        let span = p.peek()?.span;
+        match kw {
+            "location" | "direction" | "up" | "right" | "sky" => {
+                p.next()?;
+                let v = p.parse_vector()?;
+                match kw {
+                    "location" => cam.location = v,
+                    "direction" => cam.direction = v,
+                    "up" => cam.up = v,
+                    "right" => cam.right = v,
+                    _ => sky = v,
+                }
+            }
+            "look_at" => {
+                p.next()?;
+                look_at = p.parse_vector()?;
+                apply_look_at(p, &mut cam, look_at, sky, span)?;
+            }
+            "angle" => {
+                p.next()?;
+                let angle = parse_angle(p, cam.kind, span)?;
+                cam.angle = Some(angle);
+                if cam.kind == CameraKind::Perspective {
+                    apply_angle(p, &mut cam, angle, span)?;
+                }
+            }
+            "mesh_camera" => {
+                let msg = "This camera type not supported for language version < 3.5";
+                return Err(p.error(msg, span));
+            }
+            _ if is_kind_keyword(kw) => {
+                let mut spec = CameraSpec::default();
+                parse_kind(p, &mut spec)?;
+                cam.kind = spec.kind;
+                if cam.kind == CameraKind::Orthographic {
+                    resize_orthographic(&mut cam, look_at);
+                }
+            }
+            _ if skip_unsupported_modifier(p, kw, span)? => {}
+            _ => return Ok(cam),
+        }
+    }
+}
+
+fn is_kind_keyword(kw: &str) -> bool {
+    matches!(
+        kw,
+        "perspective"
+            | "orthographic"
+            | "fisheye"
+            | "ultra_wide_angle"
+            | "omnimax"
+            | "panoramic"
+            | "spherical"
+            | "cylinder"
+    )
 }
 
 fn as_camera(v: &Value) -> Option<Camera> {
@@ -160,6 +236,14 @@ fn parse_modifier(p: &mut Parser, spec: &mut CameraSpec) -> PResult<bool> {
             let what = format!("{} camera modifier", kind_name(spec.kind));
             return Err(expected(p, &what)?);
         }
+        _ => return skip_unsupported_modifier(p, kw, span),
+    }
+    Ok(true)
+}
+
+/// Focal blur items and camera `normal`/`bokeh` blocks, read and dropped with a warning.
+fn skip_unsupported_modifier(p: &mut Parser, kw: &str, span: Span) -> PResult<bool> {
+    match kw {
         "aperture" | "blur_samples" | "focal_point" | "confidence" | "variance" => {
             p.next()?;
             p.warn(
@@ -235,15 +319,21 @@ fn resolve(p: &mut Parser, spec: &CameraSpec, span: Span) -> PResult<Camera> {
     };
     let resize = (spec.up.is_none() && spec.right.is_none()) || spec.angle.is_some();
     if cam.kind == CameraKind::Orthographic && resize {
-        let k1 = (look_at - cam.location).length();
-        let k2 = cam.direction.length();
-        if k1 > EPSILON && k2 > EPSILON {
-            cam.right = cam.right * (k1 / k2);
-            cam.up = cam.up * (k1 / k2);
-        }
+        resize_orthographic(&mut cam, look_at);
     }
     apply_transform(&mut cam, &spec.transform);
     Ok(cam)
+}
+
+/// Scales `right` and `up` so the orthographic view covers what the perspective one would
+/// at the look_at distance (brief §4.5).
+fn resize_orthographic(cam: &mut Camera, look_at: Vec3) {
+    let k1 = (look_at - cam.location).length();
+    let k2 = cam.direction.length();
+    if k1 > EPSILON && k2 > EPSILON {
+        cam.right = cam.right * (k1 / k2);
+        cam.up = cam.up * (k1 / k2);
+    }
 }
 
 /// `angle A`: the horizontal field of view measured against `right`.

@@ -6,7 +6,7 @@
 //! and the CSG's own `transform` stays the identity (see `ast::Shape::Csg`).
 
 use super::light::transform_light;
-use super::objects::{new_object, parse_object, parse_object_mods};
+use super::objects::{is_patch, new_object, parse_object, parse_object_mods};
 use super::texture::transform_textures;
 use crate::ast::{CsgOp, Object, Shape};
 use crate::math::Transform;
@@ -23,11 +23,7 @@ pub fn parse_csg(p: &mut Parser, kw: &'static str, span: Span) -> PResult<Object
     };
     let mut children = Vec::new();
     while let Some(mut child) = parse_object(p)? {
-        let is_patch = matches!(
-            child.shape,
-            Shape::Triangle { .. } | Shape::SmoothTriangle { .. }
-        );
-        if is_patch && matches!(op, CsgOp::Intersection | CsgOp::Difference) {
+        if is_patch(&child) && matches!(op, CsgOp::Intersection | CsgOp::Difference) {
             let at = child.span.unwrap_or(span);
             p.warn("Patch objects not allowed in intersection.", at);
         }

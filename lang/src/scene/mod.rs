@@ -15,6 +15,7 @@ mod csg;
 mod light;
 mod mesh;
 mod objects;
+mod polygon;
 mod post;
 mod settings;
 mod texture;
@@ -91,6 +92,10 @@ fn parse_statement(p: &mut Parser, scene: &mut Scene, state: &mut TopLevel) -> P
                 span,
             );
             scene.global.max_trace_level = parse_int(p)?.clamp(1, 256) as u32;
+        }
+        Some("max_intersections") => {
+            p.next()?;
+            settings::parse_max_intersections(p, span)?;
         }
         Some("default") => {
             p.next()?;

@@ -24,7 +24,7 @@ const EPSILON: f64 = 1e-10;
 #[rustfmt::skip]
 const UNSUPPORTED_SHAPES: &[&str] = &[
     "bicubic_patch", "blob", "cubic", "height_field", "isosurface", "julia_fractal", "lathe",
-    "light_group", "ovus", "parametric", "poly", "polygon", "polynomial", "prism", "quadric",
+    "light_group", "ovus", "parametric", "poly", "polynomial", "prism", "quadric",
     "quartic", "sor", "sphere_sweep", "superellipsoid", "text",
 ];
 
@@ -60,8 +60,8 @@ fn is_object_keyword(k: &str) -> bool {
 #[rustfmt::skip]
 const OBJECT_KEYWORDS: &[&str] = &[
     "sphere", "plane", "box", "cylinder", "cone", "torus", "disc", "triangle",
-    "smooth_triangle", "mesh", "mesh2", "union", "merge", "intersection", "difference",
-    "composite", "object", "light_source",
+    "smooth_triangle", "mesh", "mesh2", "polygon", "union", "merge", "intersection",
+    "difference", "composite", "object", "light_source",
 ];
 
 /// POV-Ray's `Parse_Object`: one object statement or object identifier, `None` (nothing
@@ -109,6 +109,7 @@ fn parse_object_statement(p: &mut Parser, kw: &'static str, span: Span) -> PResu
         }
         "mesh" => super::mesh::parse_mesh(p, span),
         "mesh2" => super::mesh::parse_mesh2(p, span),
+        "polygon" => super::polygon::parse_polygon(p, span),
         _ if UNSUPPORTED_SHAPES.contains(&kw) => parse_unsupported(p, kw, span),
         _ => {
             let mut obj = new_object(parse_shape(p, kw, span)?, span);
@@ -282,8 +283,8 @@ fn parse_smooth_triangle(p: &mut Parser, span: Span) -> PResult<Shape> {
 
 /// A shape the AST cannot hold: its parameters are read (through the interpreter, so
 /// directives and macros inside still run) and dropped, its modifiers are kept. The
-/// warning comes when an object using it reaches the scene (`post`), so shapes declared
-/// in include files and never used stay quiet.
+/// renderer warns about it where it is used (see `ast::Shape::Unsupported`), so shapes
+/// declared in include files and never used stay quiet.
 fn parse_unsupported(p: &mut Parser, kw: &str, span: Span) -> PResult<Object> {
     let mut obj = new_object(
         Shape::Unsupported {
@@ -402,15 +403,23 @@ fn parse_appearance(p: &mut Parser, obj: &mut Object, kw: &str) -> PResult<bool>
     Ok(true)
 }
 
+/// POV-Ray's patch objects: surfaces without an inside.
+pub fn is_patch(obj: &Object) -> bool {
+    match &obj.shape {
+        Shape::Triangle { .. } | Shape::SmoothTriangle { .. } => true,
+        Shape::Unsupported { keyword } => {
+            matches!(keyword.as_str(), "bicubic_patch" | "parametric")
+        }
+        _ => false,
+    }
+}
+
 /// Flags, with their optional boolean where POV-Ray allows one.
 fn parse_flag(p: &mut Parser, obj: &mut Object, kw: &str, span: Span) -> PResult<bool> {
     match kw {
         "inverse" => {
             p.next()?;
-            if matches!(
-                obj.shape,
-                Shape::Triangle { .. } | Shape::SmoothTriangle { .. }
-            ) {
+            if is_patch(obj) {
                 p.warn("Cannot invert a patch object.", span);
             }
             invert_object(obj);

@@ -3,20 +3,14 @@
 //! default texture in force at that moment, old `ior`/`caustics`/`refraction` finish items
 //! move to the interior, and lights written inside objects move to the scene's light list.
 
-use crate::ast::{Interior, Light, Object, Pattern, Pigment, PigmentEntry, Shape, Texture};
+use crate::ast::{Interior, Light, Object, Shape, Texture};
 use crate::parser::Parser;
 
 /// Finishes one top-level object (or light) and adds it to `objects` / `lights`.
-pub fn add_top_level(
-    p: &mut Parser,
-    obj: Object,
-    objects: &mut Vec<Object>,
-    lights: &mut Vec<Light>,
-) {
+pub fn add_top_level(p: &Parser, obj: Object, objects: &mut Vec<Object>, lights: &mut Vec<Light>) {
     let mut obj = obj;
     let default = super::texture::default_texture(p);
     post_process(&mut obj, None, &default);
-    warn_unsupported(p, &obj);
     match obj.shape {
         Shape::Light(light) => add_light(*light, objects, lights),
         _ => {
@@ -40,8 +34,9 @@ fn post_process(obj: &mut Object, parent: Option<&Object>, default: &Texture) {
     if let Some(parent) = parent {
         inherit(obj, parent);
     }
-    let textured_csg = matches!(obj.shape, Shape::Csg { .. } | Shape::Light(_));
-    if obj.texture.is_empty() && !textured_csg {
+    // A CSG's untextured children get the default themselves; lights have no surface.
+    let container = matches!(obj.shape, Shape::Csg { .. } | Shape::Light(_));
+    if obj.texture.is_empty() && !container {
         obj.texture.push(default.clone());
     }
     promote_legacy_interior(obj);
@@ -125,57 +120,6 @@ fn extract_lights(obj: &mut Object, lights: &mut Vec<Light>) {
         }
     }
     *children = kept;
-}
-
-/// One warning per place for every shape and pattern the renderer will leave out.
-fn warn_unsupported(p: &mut Parser, obj: &Object) {
-    match &obj.shape {
-        Shape::Unsupported { keyword } => {
-            if let Some(span) = obj.span {
-                let msg = format!("The '{keyword}' object is not supported yet; it is left out.");
-                p.warn(msg, span);
-            }
-        }
-        Shape::Csg { children, .. } => children.iter().for_each(|c| warn_unsupported(p, c)),
-        Shape::Light(l) => {
-            if let Some(o) = &l.looks_like {
-                warn_unsupported(p, o);
-            }
-        }
-        _ => {}
-    }
-    let layers = obj
-        .texture
-        .iter()
-        .chain(obj.interior_texture.iter().flatten());
-    for t in layers {
-        warn_pigment(p, &t.pigment);
-        if let Some(n) = &t.normal {
-            warn_pattern(p, &n.pattern, "normal");
-        }
-    }
-}
-
-fn warn_pigment(p: &mut Parser, pg: &Pigment) {
-    warn_pattern(p, &pg.pattern, "pigment");
-    for e in pg.list.iter().chain(pg.map.iter().map(|(_, e)| e)) {
-        if let PigmentEntry::Pigment(inner) = e {
-            warn_pigment(p, inner);
-        }
-    }
-}
-
-fn warn_pattern(p: &mut Parser, pattern: &Pattern, what: &str) {
-    if let Pattern::Unsupported {
-        keyword,
-        span: Some(span),
-    } = pattern
-    {
-        p.warn(
-            format!("The '{keyword}' {what} pattern is not supported yet."),
-            *span,
-        );
-    }
 }
 
 #[cfg(test)]

@@ -71,14 +71,7 @@ fn parse_setting(p: &mut Parser, g: &mut GlobalSettings, kw: &str, span: Span) -
             }
             g.number_of_waves = n.clamp(1, u32::MAX as i64) as u32;
         }
-        "max_intersections" => {
-            p.parse_float()?;
-            if p.language_version() >= 3.7 {
-                let msg = "'max_intersections' is no longer needed and has no effect in \
-                           POV-Ray 3.7 or later.";
-                p.warn(msg, span);
-            }
-        }
+        "max_intersections" => parse_max_intersections(p, span)?,
         "hf_gray_16" | "mm_per_unit" => {
             if kw == "hf_gray_16" {
                 allow_bool(p)?;
@@ -95,6 +88,17 @@ fn parse_setting(p: &mut Parser, g: &mut GlobalSettings, kw: &str, span: Span) -
             skip_block_with_warning(p, kw, span)?;
         }
         _ => skip_block_with_warning(p, kw, span)?,
+    }
+    Ok(())
+}
+
+/// `max_intersections N` (in `global_settings` or, old style, at the top level).
+pub fn parse_max_intersections(p: &mut Parser, span: Span) -> PResult<()> {
+    p.parse_float()?;
+    if p.language_version() >= 3.7 {
+        let msg = "'max_intersections' is no longer needed and has no effect in POV-Ray 3.7 \
+                   or later.";
+        p.warn(msg, span);
     }
     Ok(())
 }

@@ -198,7 +198,12 @@ fn is_float_start(p: &mut Parser) -> PResult<bool> {
         TokenKind::Float(_) => true,
         TokenKind::Punct(s) => matches!(s, "-" | "+" | "(" | "!"),
         TokenKind::Keyword(k) => FLOAT_KEYWORDS.contains(&k),
-        TokenKind::Ident(n) => matches!(ident_sample(p, &n), Some(Value::Float(_))),
+        TokenKind::Ident(n) => {
+            matches!(
+                ident_sample(p, &n),
+                Some(Value::Float(_) | Value::Function(_))
+            )
+        }
         _ => false,
     })
 }
@@ -216,7 +221,7 @@ pub fn starts_expression(p: &mut Parser) -> PResult<bool> {
         TokenKind::Ident(n) => {
             matches!(
                 ident_sample(p, &n),
-                Some(Value::Vector(_) | Value::Colour(_))
+                Some(Value::Vector(_) | Value::Colour(_) | Value::Spline(_))
             )
         }
         _ => false,

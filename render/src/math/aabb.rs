@@ -3,7 +3,7 @@
 use super::ray::Ray;
 use lang::math::{Transform, Vec3};
 
-/// Extent treated as infinite (POV-Ray's `BOUND_HUGE`).
+/// POV-Ray's `BOUND_HUGE`; infinite boxes span ±half of it, as POV-Ray's do.
 pub const BOUND_HUGE: f64 = 2e10;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -18,8 +18,8 @@ impl Aabb {
         max: Vec3::splat(f64::NEG_INFINITY),
     };
     pub const INFINITE: Aabb = Aabb {
-        min: Vec3::splat(-BOUND_HUGE),
-        max: Vec3::splat(BOUND_HUGE),
+        min: Vec3::splat(-BOUND_HUGE * 0.5),
+        max: Vec3::splat(BOUND_HUGE * 0.5),
     };
 
     pub fn new(min: Vec3, max: Vec3) -> Aabb {
@@ -31,12 +31,12 @@ impl Aabb {
     /// Too large to be worth putting in a hierarchy (planes, inverted objects…).
     pub fn is_unbounded(&self) -> bool {
         let big = BOUND_HUGE * 0.5;
-        self.min.x < -big
-            || self.min.y < -big
-            || self.min.z < -big
-            || self.max.x > big
-            || self.max.y > big
-            || self.max.z > big
+        self.min.x <= -big
+            || self.min.y <= -big
+            || self.min.z <= -big
+            || self.max.x >= big
+            || self.max.y >= big
+            || self.max.z >= big
     }
     pub fn union(&self, o: &Aabb) -> Aabb {
         Aabb::new(self.min.min(o.min), self.max.max(o.max))

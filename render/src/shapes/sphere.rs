@@ -1,10 +1,11 @@
 //! `sphere { C, R }`.
 
 use super::LocalHits;
-use crate::math::{roots, Aabb, Ray, Vec3};
+use crate::math::{Aabb, Ray, Vec3};
 
 /// Roots closer than this (object space) are ignored (POV-Ray's sphere `DEPTH_TOLERANCE`).
 const DEPTH_TOLERANCE: f64 = 1e-6;
+const EPSILON: f64 = 1e-10;
 
 #[derive(Clone, Debug)]
 pub struct Sphere {
@@ -13,13 +14,22 @@ pub struct Sphere {
 }
 
 impl Sphere {
+    /// Half-chord test as POV-Ray does it: a ray leaving from outside, or one whose
+    /// squared half chord is within 1e-10 of zero (tangent), misses.
     pub fn intersect(&self, ray: &Ray, out: &mut LocalHits) {
-        let oc = ray.origin - self.centre;
-        let b = oc.dot(ray.dir);
-        let c = oc.dot(oc) - self.radius * self.radius;
-        let mut r = [0.0; 2];
-        let n = roots::quadratic(1.0, 2.0 * b, c, &mut r);
-        for &t in &r[..n] {
+        let oc = self.centre - ray.origin;
+        let r2 = self.radius * self.radius;
+        let oc2 = oc.dot(oc);
+        let closest = oc.dot(ray.dir);
+        if oc2 >= r2 && closest < EPSILON {
+            return;
+        }
+        let half_chord2 = r2 - oc2 + closest * closest;
+        if half_chord2 <= EPSILON {
+            return;
+        }
+        let half = half_chord2.sqrt();
+        for t in [closest - half, closest + half] {
             if t > DEPTH_TOLERANCE {
                 out.push(t, (ray.at(t) - self.centre) / self.radius.abs());
             }
@@ -51,5 +61,16 @@ mod tests {
         assert!((h.t[0] - 4.0).abs() < 1e-12 && (h.t[1] - 6.0).abs() < 1e-12);
         assert!((h.n[0] - -Vec3::Z).length() < 1e-12);
         assert!(s.inside(Vec3::splat(0.5)) && !s.inside(Vec3::X));
+    }
+
+    #[test]
+    fn tangent_rays_miss() {
+        let s = Sphere {
+            centre: Vec3::ZERO,
+            radius: 10.0,
+        };
+        let mut h = LocalHits::default();
+        s.intersect(&Ray::new(Vec3::new(0.0, 10.0, -50.0), Vec3::Z), &mut h);
+        assert_eq!(h.len, 0);
     }
 }

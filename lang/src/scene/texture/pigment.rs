@@ -144,10 +144,25 @@ fn parse_pigment_body(p: &mut Parser, base: Pigment) -> PResult<Pigment> {
         Value::Pigment(pg) => Some(pg.clone()),
         _ => None,
     })?;
+    let span = p.peek()?.span;
+    let untyped = start.is_none() && is_no_pattern(&base);
     let mut w = Work::from_pigment(start.unwrap_or(base));
+    let before = p.last_span();
     parse_pattern_type(p, &mut w, Kind::Pigment)?;
+    if untyped && p.last_span() == before {
+        p.warn("Pigment type unspecified or not 1st item.", span);
+    }
     while parse_modifier(p, &mut w, Kind::Pigment)? {}
     Ok(w.into_pigment())
+}
+
+/// POV-Ray's initial default pigment has no pattern at all; it stands in for black. A
+/// pigment still like it after its first item had no pattern given.
+fn is_no_pattern(pg: &Pigment) -> bool {
+    matches!(pg.pattern, Pattern::Solid(c) if c == Colour::BLACK)
+        && pg.list.is_empty()
+        && pg.map.is_empty()
+        && pg.transform.is_identity()
 }
 
 /// `normal { … }` (keyword consumed), starting from `base`; `None` when no pattern was
@@ -200,7 +215,7 @@ fn parse_pattern_type(p: &mut Parser, w: &mut Work, kind: Kind) -> PResult<()> {
             return Ok(());
         }
         _ if OTHER_PATTERNS.contains(&kw) => {
-            // Warned when an object using it reaches the scene (`post`).
+            // The renderer warns where it is used (see `ast::Pattern::Unsupported`).
             p.next()?;
             w.pattern = Some(Pattern::Unsupported {
                 keyword: kw.to_string(),

@@ -1,0 +1,1 @@
+#declare Big = 1e+;

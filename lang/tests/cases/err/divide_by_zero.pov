@@ -1,0 +1,2 @@
+#declare Zero = 0;
+#declare Q = 1 / Zero;

@@ -1,0 +1,2 @@
+#fopen Data "no_such_data.txt" read
+#read (Data, V)

@@ -1,0 +1,2 @@
+#declare F = function(a, b) { a + b }
+#declare V = F(1);

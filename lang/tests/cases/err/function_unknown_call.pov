@@ -1,0 +1,1 @@
+#declare F = function(x) { frob(x) + 1 }

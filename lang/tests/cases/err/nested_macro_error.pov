@@ -1,0 +1,2 @@
+#include "shapes_lib.inc"
+#declare R = Outer(2);

@@ -1,0 +1,2 @@
+#declare N = 5;
+#debug N

@@ -1,0 +1,2 @@
+#declare Label = "ten";
+#declare N = 10 + Label;

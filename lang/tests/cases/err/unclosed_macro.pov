@@ -1,0 +1,3 @@
+#macro Half(X)
+  (X / 2)
+#declare H = Half(4);

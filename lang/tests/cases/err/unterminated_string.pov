@@ -1,0 +1,2 @@
+#declare Name = "never closed;
+#declare B = 2;

@@ -1,0 +1,2 @@
+#declare V = <1, 2>;
+#declare Z = V.z;

@@ -1,0 +1,2 @@
+// Included by err/include_recursion.pov: includes itself until the nesting limit.
+#include "self.inc"
