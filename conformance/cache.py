@@ -29,16 +29,22 @@ def cache_key(scene: Path, settings: RenderSettings, povray_version: str) -> str
     feed("switches", "\0".join(switches).encode())
     closure = include_closure(scene, settings.library_paths)
     for path in closure.files:
-        feed("file", _portable(path, base).encode())
+        feed("file", _portable(path, base, settings.library_paths).encode())
         feed("content", path.read_bytes())
     for name in closure.unresolved:
         feed("unresolved", name.encode())
     return digest.hexdigest()[:32]
 
 
-def _portable(path: Path, base: Path) -> str:
-    """``path`` relative to the scene folder when inside it, so a checkout can move."""
-    return str(path.relative_to(base)) if path.is_relative_to(base) else str(path)
+def _portable(path: Path, base: Path, library_paths: tuple[Path, ...]) -> str:
+    """``path`` as the key names it: relative to the scene folder (``../x.inc`` too),
+    so that a checkout or a scratch copy of the tree can move, but absolute inside a
+    library folder such as POV-Ray's include folder, which stays put."""
+    if path.is_relative_to(base):
+        return str(path.relative_to(base))
+    if any(path.is_relative_to(lib) for lib in library_paths):
+        return str(path)
+    return os.path.relpath(path, base)
 
 
 @dataclass(frozen=True)

@@ -161,7 +161,12 @@ def main(argv: Sequence[str] | None = None) -> int:
                 bucket_of=corpus.bucket,
                 buckets=corpus.BUCKETS,
             )
-        outcomes, elapsed = _run(suite, scenes, args, Path(scratch))
+        try:
+            outcomes, elapsed = _run(suite, scenes, args, Path(scratch))
+        except (OSError, TimeoutError) as err:
+            where = args.scheduler or "a local Dask cluster"
+            print(f"conformance: cannot run on {where}: {err}", file=sys.stderr)
+            return 2
     if args.report is not None:
         page = write_report(args.report, outcomes, replace(spec, elapsed=elapsed))
         print(f"report: {page}")

@@ -171,7 +171,8 @@ def _shell(renderer: Renderer, scene: Path, output: str, settings: RenderSetting
 
 
 def _copy_reference(outcome: Outcome, target: Path) -> Outcome:
-    assert outcome.reference_image is not None
+    if outcome.reference_image is None:
+        return outcome
     shutil.copyfile(outcome.reference_image, target)
     return replace(outcome, images={**outcome.images, "reference": target.name})
 

@@ -33,10 +33,11 @@ from conformance.render import PovrayMissing, find_povray, povray_version
 
 KINDS = ("float", "vector", "string")
 _BEGIN, _END = "@@BEGIN", "@@END"
+# Each value is printed as @@K:VALUE@@ (K the kind) on a line of its own.
 _FORMS = {
-    "float": 'concat("@@F:", str({e}, 0, 15))',
-    "vector": 'concat("@@V:", vstr(5, {e}, "\\n@@V:", 0, 15))',
-    "string": 'concat("@@S:", {e})',
+    "float": 'concat("@@F:", str({e}, 0, 15), "@@")',
+    "vector": 'concat("@@V:", vstr(5, {e}, "@@\\n@@V:", 0, 15), "@@")',
+    "string": 'concat("@@S:", {e}, "@@")',
 }
 # POV-Ray spends most of its half second per run waiting, so many can run at once.
 THREADS = 8
@@ -117,16 +118,24 @@ def _parse(console: str) -> Evaluation:
     if _BEGIN not in lines or _END not in lines[lines.index(_BEGIN) :]:
         return Evaluation(None, error=_error_gist(lines))
     body = lines[lines.index(_BEGIN) + 1 : lines.index(_END, lines.index(_BEGIN))]
-    joined: list[str] = []
+    values: list[str] = []
+    open_value = False
     for text in body:
-        # A line without a marker continues the one before: POV-Ray's console wraps at
-        # 80 columns, and a string may hold a newline.
-        if text.startswith("@@") or not joined:
-            joined.append(text)
+        # Warnings may come between values; a value is only cut into lines by POV-Ray's
+        # 80-column console wrap (or a newline inside a string), so the lines after its
+        # start belong to it until its closing @@.
+        if open_value:
+            values[-1] += text
+        elif text.startswith(("@@F:", "@@V:", "@@S:")):
+            values.append(text)
         else:
-            joined[-1] += text
-    kind = {"@@F:": "float", "@@V:": "vector", "@@S:": "string"}.get(joined[0][:4])
-    return Evaluation(kind, tuple(t[4:] for t in joined))
+            continue
+        open_value = not values[-1].endswith("@@")
+    kinds = {v[:4] for v in values}
+    if len(kinds) != 1 or open_value:
+        return Evaluation(None, error=f"unreadable output: {body!r}"[:300])
+    kind = {"@@F:": "float", "@@V:": "vector", "@@S:": "string"}[kinds.pop()]
+    return Evaluation(kind, tuple(v[4:-2] for v in values))
 
 
 def _error_gist(lines: list[str]) -> str:
@@ -185,6 +194,11 @@ class ReferenceEvaluator:
             if result.kind is not None:
                 return result
             first_error = first_error or result.error
+        if expr.setup:
+            # Tell a broken directive (which breaks every line after it) from a bad line.
+            bare = run_scene(self.argv, scene_text(Expression(expr.line, "0", expr.setup), "float"))
+            if bare.kind is None:
+                return Evaluation(None, error=f"a directive before this line fails: {bare.error}")
         return Evaluation(None, error=first_error)
 
 
@@ -208,7 +222,7 @@ def check(
 
 def _show(evaluation: Evaluation) -> str:
     if evaluation.kind is None:
-        return f"error: {evaluation.error}"
+        return f"no value; {evaluation.error}"
     if evaluation.kind == "vector":
         return "<" + ", ".join(evaluation.values) + ">"
     if evaluation.kind == "string":

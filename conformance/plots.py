@@ -43,8 +43,9 @@ def time_ratio(path: Path, ratios: Sequence[tuple[str, float]]) -> dict[str, Any
     ordered = sorted(ratios, key=lambda item: item[1])
     fig, ax = plt.subplots(figsize=(6.4, 3.2), dpi=100)
     if ordered:
-        ax.bar(range(len(ordered)), [r for _, r in ordered], color="#a5653b", width=1.0)
+        ax.bar(range(len(ordered)), [r for _, r in ordered], color="#a5653b", width=0.8)
         ax.set_yscale("log")
+        ax.set_xticks([])
         ax.axhline(1.0, color="black", linewidth=0.8)
     ax.set_xlabel("scene (sorted by ratio)")
     ax.set_ylabel("povrs time / POV-Ray time")

@@ -39,9 +39,13 @@ elif behaviour == "hang":
     time.sleep(60)
 elif behaviour == "no-image":
     sys.exit(0)
+elif behaviour.startswith("scribble:"):
+    with open("scribble.txt", "w") as note:
+        note.write("a scene that writes files\\n")
+    shutil.copyfile(behaviour[len("scribble:"):], out)
 elif behaviour.startswith("unsupported:"):
-    sys.stderr.write("warning: The 'blob' object is not supported yet; it is left out.\n"
-                     "  --> tiny.pov:3:1\nwarning: No objects in scene.\n")
+    sys.stderr.write("warning: The 'blob' object is not supported yet; it is left out.\\n"
+                     "  --> tiny.pov:3:1\\nwarning: No objects in scene.\\n")
     shutil.copyfile(behaviour[len("unsupported:"):], out)
 else:
     shutil.copyfile(behaviour, out)
@@ -59,7 +63,8 @@ def pattern_image(width: int = 64, height: int = 48) -> Image:
 def fake_renderer(directory: Path, name: str, behaviour: str | Path) -> Path:
     """An executable ``directory/name`` that acts out ``behaviour``: a path to an image
     to copy to the output, ``unsupported:<path>`` (the same, with povrs warnings about
-    a left-out feature), or one of segfault, panic, exit3, parse-error, hang, no-image.
+    a left-out feature), ``scribble:<path>`` (the same, after writing a file into its
+    working folder), or one of segfault, panic, exit3, parse-error, hang, no-image.
     Every call's arguments are appended to ``directory/name.log``."""
     directory.mkdir(parents=True, exist_ok=True)
     path = directory / name

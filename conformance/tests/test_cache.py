@@ -67,6 +67,20 @@ def test_key_does_not_depend_on_checkout_location(tmp_path: Path) -> None:
     assert cache_key(one, SETTINGS, "v") == cache_key(two, SETTINGS, "v")
 
 
+def test_key_survives_a_copy_of_the_tree_with_includes_outside_the_scene_folder(
+    tmp_path: Path,
+) -> None:
+    keys = []
+    for copy in ("one", "two"):
+        tree = tmp_path / copy
+        (tree / "scenes").mkdir(parents=True)
+        (tree / "common.inc").write_text("#declare C = 1;\n")
+        scene = tree / "scenes" / "s.pov"
+        scene.write_text('#include "../common.inc"\n')
+        keys.append(cache_key(scene, SETTINGS, "v"))
+    assert keys[0] == keys[1]
+
+
 def test_cache_renders_once(tmp_path: Path, picture: Path) -> None:
     scene = write_scene(tmp_path / "scene")
     fake = fake_renderer(tmp_path / "bin", "povray", picture)

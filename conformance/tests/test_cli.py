@@ -142,3 +142,22 @@ def test_unknown_scene_is_a_usage_error(
 ) -> None:
     assert run(tmp_path, make_corpus(tmp_path), fake_povray, "no-such-scene") == 2
     assert "not a manifest scene name" in capsys.readouterr().err
+
+
+def test_unreachable_scheduler_is_a_clear_error(
+    tmp_path: Path,
+    fake_povray: Path,
+    capsys: pytest.CaptureFixture[str],
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    import socket
+
+    from conformance import parallel
+
+    monkeypatch.setattr(parallel, "CONNECT_TIMEOUT", "2s")
+    with socket.socket() as sock:  # a port that nothing listens on
+        sock.bind(("127.0.0.1", 0))
+        address = f"tcp://127.0.0.1:{sock.getsockname()[1]}"
+    code = run(tmp_path, make_corpus(tmp_path), fake_povray, "--scheduler", address)
+    assert code == 2
+    assert f"cannot run on {address}" in capsys.readouterr().err

@@ -28,7 +28,29 @@ def test_different_candidate_fails_with_metrics_in_message(
     save_rgb(other, np.roll(pattern_image(), 3, axis=0))
     outcome = fake_suite(tmp_path, picture, other).evaluate(tiny_scene, tmp_path)
     assert outcome.verdict is Verdict.FAIL
-    assert "ssim 0." in outcome.message and "threshold 0.99" in outcome.message
+    assert "ssim 0." in outcome.message and "threshold ssim 0.99" in outcome.message
+
+
+def test_local_damage_fails_on_the_worst_block_alone(
+    tmp_path: Path, tiny_scene: Scene, picture: Path
+) -> None:
+    damaged = pattern_image()
+    damaged[16:24, 16:24] = 1.0 - damaged[16:24, 16:24]
+    other = tmp_path / "damaged.png"
+    save_rgb(other, damaged)
+    lenient = replace(tiny_scene, ssim=0.9)
+    outcome = fake_suite(tmp_path, picture, other).evaluate(lenient, tmp_path)
+    assert outcome.metrics is not None and outcome.metrics.ssim >= 0.9
+    assert outcome.verdict is Verdict.FAIL and "worst8x8 0.9" in outcome.message
+
+
+def test_pictures_of_the_pair_are_written(tmp_path: Path, tiny_scene: Scene, picture: Path) -> None:
+    report = tmp_path / "report"
+    report.mkdir()
+    outcome = fake_suite(tmp_path, picture, picture).evaluate(tiny_scene, report, pictures=True)
+    assert set(outcome.images) == {"reference", "candidate", "difference", "ssim", "flip"}
+    assert all((report / name).is_file() for name in outcome.images.values())
+    assert outcome.commands[1].startswith(f"cd {tiny_scene.path.parent} && ")
 
 
 def test_crashing_candidate_is_reported_as_crash(

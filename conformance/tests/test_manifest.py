@@ -26,16 +26,18 @@ def test_the_repository_manifest_loads() -> None:
 def test_fields_are_read(tmp_path: Path) -> None:
     manifest = write(
         tmp_path,
-        '[scenes.a]\npath = "a.pov"\nsize = "32x24"\nssim = 0.95\n'
-        'expect = "fail"\nreason = "gap"\n',
+        '[scenes.a]\npath = "a.pov"\nsize = "32x24"\nssim = 0.95\nworst_block = 0.5\n'
+        'switches = ["+A0.3"]\nexpect = "fail"\nreason = "gap"\n',
     )
     (scene,) = load_manifest(manifest)
-    assert (scene.size, scene.ssim, scene.expect_fail, scene.reason) == (
+    assert (scene.size, scene.ssim, scene.worst_block, scene.expect_fail, scene.reason) == (
         (32, 24),
         0.95,
+        0.5,
         True,
         "gap",
     )
+    assert scene.switches == ("+A0.3",)
 
 
 @pytest.mark.parametrize(
@@ -45,6 +47,8 @@ def test_fields_are_read(tmp_path: Path) -> None:
         ('[scenes.a]\npath = "missing.pov"\n', "no such file"),
         ('[scenes.a]\npath = "a.pov"\nexpect = "fail"\n', "needs a reason"),
         ('[scenes.a]\npath = "a.pov"\nssim = 2\n', "ssim must be"),
+        ('[scenes.a]\npath = "a.pov"\nworst_block = "high"\n', "worst_block must be"),
+        ('[scenes.a]\npath = "a.pov"\nswitches = "+A"\n', "switches must be"),
         ('[scenes.a]\npath = "a.pov"\nsize = "32by24"\n', "bad size"),
         ('title = "no scenes"\n', "no [scenes."),
     ],

@@ -6,6 +6,7 @@ marked ``expect = "fail"`` must fail: if it passes, the manifest entry is out of
 
 from __future__ import annotations
 
+import shutil
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -14,9 +15,10 @@ import pytest
 
 from conformance import defaults
 from conformance.cache import ReferenceCache
-from conformance.evaluate import Suite, Verdict
+from conformance.evaluate import Suite, Verdict, safe_name
 from conformance.manifest import Scene, load_manifest
 from conformance.render import PovrayMissing, Renderer, reference_renderer
+from conformance.report import ReportSpec, write_report
 
 SCENES = load_manifest(defaults.MANIFEST)
 
@@ -36,11 +38,17 @@ def references() -> ReferenceCache:
 
 
 @pytest.mark.parametrize("scene", [_param(s) for s in SCENES])
-def test_scene_matches_povray(scene: Scene, references: ReferenceCache, tmp_path: Path) -> None:
+def test_scene_matches_povray(scene: Scene, references: ReferenceCache) -> None:
+    """On a miss, the scene's report (pictures, metrics, command lines) is kept in
+    conformance/.cache/report/<scene>/ and the failure names it."""
     candidate = Renderer(tuple(defaults.candidate_argv()), defaults.DEFAULT_TIMEOUT)
-    outcome = Suite(references, candidate).evaluate(scene, tmp_path)
+    report = defaults.REPORT_DIR / safe_name(scene.name)
+    shutil.rmtree(report, ignore_errors=True)
+    report.mkdir(parents=True)
+    outcome = Suite(references, candidate).evaluate(scene, report, pictures=True)
     if not outcome.met_threshold:
-        pytest.fail(f"{scene.name}: {outcome.message}", pytrace=False)
+        page = write_report(report, [outcome], ReportSpec(title=f"povrs: {scene.name}"))
+        pytest.fail(f"{scene.name}: {outcome.message}\nreport: {page}", pytrace=False)
 
 
 def test_manifest_is_not_empty() -> None:

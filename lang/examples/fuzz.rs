@@ -1,7 +1,7 @@
 //! Long-running fuzzer: the quick check of `tests/fuzz.rs` over as many mutated inputs as
 //! time allows. Every panic is caught, reported with its reproducer and saved as
 //! `crash-SEED-INDEX.pov` in the scratch folder; a stack overflow aborts the process, and
-//! the last `at` line printed names the input to replay with `--only`.
+//! `current.txt` in the scratch folder then names the input to replay with `--only`.
 //!
 //! `cargo run -p povrs-lang --release --example fuzz -- [--seed S] [--seconds N] [--only I]`
 //!
@@ -54,7 +54,9 @@ fn run(corpus: &[(std::path::PathBuf, String)], seed: u64, i: u64) -> Result<(),
     };
     let file = format!("crash-{seed}-{i}.pov");
     let _ = std::fs::write(&file, &text);
-    Err(format!("input {i} (from {name}): {problem}; saved as {file}"))
+    Err(format!(
+        "input {i} (from {name}): {problem}; saved as {file}"
+    ))
 }
 
 fn main() {
@@ -67,14 +69,24 @@ fn main() {
         println!("{}", mutate::input(&corpus, a.seed, i).1);
         std::process::exit(i32::from(run(&corpus, a.seed, i).is_err()));
     }
-    println!("seed {}, {} corpus files, in {}", a.seed, corpus.len(), scratch.display());
+    println!(
+        "seed {}, {} corpus files, in {}",
+        a.seed,
+        corpus.len(),
+        scratch.display()
+    );
     let (start, limit) = (Instant::now(), Duration::from_secs(a.seconds));
     let (mut tried, mut failed, mut report) = (0u64, 0u64, Instant::now());
     while start.elapsed() < limit {
         if report.elapsed() > Duration::from_secs(30) {
-            println!("at {tried} inputs, {failed} failures, {:?}", start.elapsed());
+            println!(
+                "at {tried} inputs, {failed} failures, {:?}",
+                start.elapsed()
+            );
             report = Instant::now();
         }
+        // Written before each input, so that an abort leaves the culprit's index behind.
+        let _ = std::fs::write("current.txt", tried.to_string());
         if let Err(e) = run(&corpus, a.seed, tried) {
             println!("FAIL {e}");
             failed += 1;

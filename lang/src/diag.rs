@@ -25,6 +25,8 @@ pub struct Diagnostic {
     /// Innermost first.
     pub chain: Vec<ChainLink>,
     pub help: Option<String>,
+    /// A warning POV-Ray labels "Possible Parse Error" (it usually precedes an error).
+    pub possible_error: bool,
 }
 
 impl Diagnostic {
@@ -35,6 +37,7 @@ impl Diagnostic {
             span,
             chain: Vec::new(),
             help: None,
+            possible_error: false,
         }
     }
     pub fn warning(message: impl Into<String>, span: Option<Span>) -> Diagnostic {
@@ -44,6 +47,14 @@ impl Diagnostic {
             span,
             chain: Vec::new(),
             help: None,
+            possible_error: false,
+        }
+    }
+    /// A warning shown as "Possible Parse Error" in POV-Ray's style.
+    pub fn possible_error(message: impl Into<String>, span: Option<Span>) -> Diagnostic {
+        Diagnostic {
+            possible_error: true,
+            ..Diagnostic::warning(message, span)
         }
     }
     pub fn with_help(mut self, help: impl Into<String>) -> Diagnostic {
@@ -146,6 +157,7 @@ fn render_rustc(diags: &[Diagnostic], sources: &SourceMap) -> String {
 fn render_pov(d: &Diagnostic, sources: &SourceMap) -> String {
     let kind = match d.severity {
         Severity::Error => "Parse Error",
+        Severity::Warning if d.possible_error => "Possible Parse Error",
         Severity::Warning => "Parse Warning",
     };
     let message = d.message.replace('\n', " ");

@@ -4,10 +4,18 @@
 //!
 //! Entry point: [`render`] with [`RenderOptions`] → [`RenderResult`] (the [`film::Image`] in
 //! linear working space, warnings as [`lang::diag::Diagnostic`]s, [`Stats`]); then
-//! [`output::write_png`] encodes it.
+//! [`output::write_png`] encodes it. [`queries::Geometry`] answers the parser's
+//! `min_extent`/`max_extent`/`inside`/`trace` questions with the same shapes.
+//!
+//! Pipeline: [`world`] builds [`shapes`] trees (with [`material`]s, [`pigment`]s,
+//! [`normal`]s), [`lighting`] and the [`camera`] from the AST and puts the top-level
+//! objects in an [`accel`] BVH; `raster` shoots primary rays in parallel; [`trace`]
+//! recurses (reflection, refraction, [`interior`] lists), `shading` and `shadow` light
+//! each hit; [`sky`] colours rays that escape.
 
 pub mod accel;
 pub mod camera;
+pub mod cell_patterns;
 pub mod cli;
 pub mod colour;
 pub mod film;
@@ -16,6 +24,8 @@ pub mod jitter;
 pub mod lighting;
 pub mod material;
 pub mod math;
+pub mod noise;
+pub mod noise_patterns;
 pub mod normal;
 pub mod output;
 pub mod patterns;
@@ -28,6 +38,7 @@ pub mod shapes;
 pub mod sky;
 pub mod stats;
 pub mod trace;
+pub mod warp;
 pub mod world;
 
 pub use stats::Stats;

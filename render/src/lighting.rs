@@ -1,6 +1,6 @@
 //! Light sources (§1.5, §9): the direction and distance from a surface point to a light,
 //! spot and cylinder cone attenuation, distance fading, and area-light sample offsets.
-//! Shadow rays are traced in [`crate::shadow`].
+//! Shadow rays are traced in the `shadow` module.
 
 use crate::colour::Rgb;
 use crate::math::Vec3;

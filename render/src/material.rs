@@ -29,6 +29,7 @@ impl Material {
             pigment: ast::Pigment::solid(ast::Colour::BLACK),
             normal: None,
             finish: Finish::default(),
+            pattern: None,
         }]
     }
 
@@ -73,6 +74,12 @@ fn compile_layers(texture: &[ast::Texture], warnings: &mut Vec<Diagnostic>) -> V
             if t.finish.irid > 0.0 && t.finish.irid_turbulence != 0.0 {
                 warnings.push(Diagnostic::warning(
                     "irid turbulence needs POV-Ray's noise, which is not supported; ignored",
+                    None,
+                ));
+            }
+            if t.pattern.is_some() {
+                warnings.push(Diagnostic::warning(
+                    "patterned textures (texture_map, checker texture …) are not supported; ignored",
                     None,
                 ));
             }

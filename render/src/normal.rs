@@ -4,8 +4,8 @@
 //! space (normal.cpp `Perturb_Normal`, generic branch).
 
 use crate::math::{Transform, Vec3};
-use crate::patterns::PatternFn;
-use lang::ast::{self, Pattern, PatternModifiers};
+use crate::patterns::{self, PatternFn};
+use lang::ast::{self, NormalMap, Pattern, PatternModifiers};
 use lang::diag::Diagnostic;
 
 /// The sampling tetrahedron (unit vectors).
@@ -15,6 +15,7 @@ const PYRAMID: [Vec3; 4] = [
     Vec3::new(-0.471404521, -0.333333333, -0.816496581),
     Vec3::new(0.0, 1.0, 0.0),
 ];
+/// Default `accuracy`.
 const DELTA: f64 = 0.02;
 
 #[derive(Clone, Debug)]
@@ -24,22 +25,32 @@ pub struct NormalFn {
     /// Pattern space → world; `None` for the identity.
     transform: Option<Transform>,
     amount: f64,
+    /// `accuracy`: the size of the sampling tetrahedron.
+    delta: f64,
 }
 
 impl NormalFn {
     /// `None` (with a warning) for patterns the renderer cannot evaluate.
     pub fn compile(n: &ast::Normal, warnings: &mut Vec<Diagnostic>) -> Option<NormalFn> {
+        if let Pattern::Solid(_) = n.pattern {
+            return None;
+        }
         let Some(pattern) = PatternFn::of(&n.pattern) else {
-            let (what, span) = match &n.pattern {
-                Pattern::Unsupported { keyword, span } => (format!("'{keyword}'"), *span),
-                _ => ("with a solid pattern".to_string(), None),
-            };
             warnings.push(Diagnostic::warning(
-                format!("normal {what} is not supported by the renderer; ignored"),
-                span,
+                format!(
+                    "normal '{}' is not supported by the renderer; ignored",
+                    patterns::keyword(&n.pattern)
+                ),
+                patterns::span(&n.pattern),
             ));
             return None;
         };
+        if !matches!(n.map, NormalMap::None) {
+            warnings.push(Diagnostic::warning(
+                "normal_map and slope_map are not supported by the renderer; ignored",
+                patterns::span(&n.pattern),
+            ));
+        }
         if n.modifiers.turbulence.is_some() {
             warnings.push(Diagnostic::warning(
                 "turbulence is not supported by the renderer; ignored",
@@ -51,6 +62,7 @@ impl NormalFn {
             modifiers: n.modifiers.clone(),
             transform: (!n.transform.is_identity()).then_some(n.transform),
             amount: n.amount,
+            delta: if n.accuracy > 0.0 { n.accuracy } else { DELTA },
         })
     }
 
@@ -60,9 +72,10 @@ impl NormalFn {
             Some(t) => (t.inverse().normal(n).normalize(), t.inv_point(p)),
             None => (n, p),
         };
-        let scale = self.amount * -5.0;
+        // POV-Ray's fudge factor, compensated for a non-default accuracy.
+        let scale = self.amount * -5.0 * DELTA / self.delta;
         for v in PYRAMID {
-            np += v * (self.pattern.value(q + v * DELTA, &self.modifiers) * scale);
+            np += v * (self.pattern.value(q + v * self.delta, &self.modifiers) * scale);
         }
         let nw = match &self.transform {
             Some(t) => t.normal(np.normalize()),
@@ -82,6 +95,7 @@ mod tests {
             amount,
             modifiers: PatternModifiers::default(),
             transform: Transform::IDENTITY,
+            ..Default::default()
         };
         NormalFn::compile(&n, &mut Vec::new()).unwrap()
     }
@@ -111,6 +125,7 @@ mod tests {
             amount: 0.5,
             modifiers: PatternModifiers::default(),
             transform: Transform::IDENTITY,
+            ..Default::default()
         };
         let mut w = Vec::new();
         assert!(NormalFn::compile(&n, &mut w).is_none());

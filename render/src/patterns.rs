@@ -9,8 +9,30 @@ use lang::ast::{Pattern, PatternModifiers, Wave};
 pub enum PatternFn {
     Checker,
     Hexagon,
-    Brick { size: Vec3, mortar: f64 },
+    Brick {
+        size: Vec3,
+        mortar: f64,
+    },
     Gradient(Vec3),
+    Square,
+    Triangular,
+    Cubic,
+    Planar,
+    Spherical,
+    Cylindrical,
+    Boxed,
+    Onion,
+    Radial,
+    Leopard,
+    /// Without turbulence (which needs POV-Ray's noise).
+    Wood,
+    Marble,
+    Spiral1 {
+        arms: f64,
+    },
+    Spiral2 {
+        arms: f64,
+    },
 }
 
 impl PatternFn {
@@ -26,24 +48,68 @@ impl PatternFn {
                 mortar: *mortar - 2e-10,
             },
             Pattern::Gradient(v) => PatternFn::Gradient(v.normalize()),
-            Pattern::Solid(_) | Pattern::Unsupported { .. } => return None,
+            Pattern::Square => PatternFn::Square,
+            Pattern::Triangular => PatternFn::Triangular,
+            Pattern::Cubic => PatternFn::Cubic,
+            Pattern::Planar => PatternFn::Planar,
+            Pattern::Spherical => PatternFn::Spherical,
+            Pattern::Cylindrical => PatternFn::Cylindrical,
+            Pattern::Boxed => PatternFn::Boxed,
+            Pattern::Onion => PatternFn::Onion,
+            Pattern::Radial => PatternFn::Radial,
+            Pattern::Leopard => PatternFn::Leopard,
+            Pattern::Wood => PatternFn::Wood,
+            Pattern::Marble => PatternFn::Marble,
+            Pattern::Spiral1 { arms } => PatternFn::Spiral1 { arms: *arms as f64 },
+            Pattern::Spiral2 { arms } => PatternFn::Spiral2 { arms: *arms as f64 },
+            // Solid colours, and the patterns the renderer does not evaluate yet.
+            _ => return None,
         })
     }
 
     /// Whether the value is a cell index (picks from a list) rather than a map position.
     pub fn is_discrete(&self) -> bool {
-        !matches!(self, PatternFn::Gradient(_))
+        matches!(
+            self,
+            PatternFn::Checker
+                | PatternFn::Hexagon
+                | PatternFn::Brick { .. }
+                | PatternFn::Square
+                | PatternFn::Triangular
+                | PatternFn::Cubic
+        )
     }
 
     /// The pattern value at pattern-space point `q` (Evaluate_TPat): discrete patterns
     /// give their cell index as is; continuous ones go through frequency, phase and wave.
     pub fn value(&self, q: Vec3, m: &PatternModifiers) -> f64 {
-        match *self {
-            PatternFn::Checker => checker(q),
-            PatternFn::Hexagon => hexagon(q),
-            PatternFn::Brick { size, mortar } => brick(q, size, mortar),
-            PatternFn::Gradient(axis) => shape(gradient(q, axis), m.frequency, m.phase, m.wave),
-        }
+        let raw = match *self {
+            PatternFn::Checker => return checker(q),
+            PatternFn::Hexagon => return hexagon(q),
+            PatternFn::Brick { size, mortar } => return brick(q, size, mortar),
+            PatternFn::Square => return square(q),
+            PatternFn::Triangular => return triangular(q),
+            PatternFn::Cubic => return cubic(q),
+            PatternFn::Gradient(axis) => gradient(q, axis),
+            PatternFn::Planar => clip_density(q.y.abs()),
+            PatternFn::Spherical => clip_density(q.length()),
+            PatternFn::Cylindrical => clip_density((q.x * q.x + q.z * q.z).sqrt()),
+            PatternFn::Boxed => clip_density(q.x.abs().max(q.y.abs()).max(q.z.abs())),
+            PatternFn::Onion => q.length() % 1.0,
+            PatternFn::Radial => radial(q),
+            PatternFn::Leopard => {
+                let s = (q.x.sin() + q.y.sin() + q.z.sin()) / 3.0;
+                s * s
+            }
+            PatternFn::Wood => (q.x * q.x + q.y * q.y).sqrt(),
+            PatternFn::Marble => q.x,
+            PatternFn::Spiral1 { arms } => q.z + spiral(q, arms),
+            PatternFn::Spiral2 { arms } => {
+                let rad = (q.x * q.x + q.y * q.y).sqrt();
+                triangle_wave(rad) + triangle_wave(q.z + spiral(q, arms))
+            }
+        };
+        shape(raw, m.frequency, m.phase, m.wave)
     }
 }
 
@@ -147,6 +213,136 @@ pub fn hexagon(p: Vec3) -> f64 {
     v as f64
 }
 
+/// The keyword of a pattern, for messages (`wood`, `spiral1`, …).
+pub fn keyword(p: &Pattern) -> String {
+    if let Pattern::Unsupported { keyword, .. } = p {
+        return keyword.clone();
+    }
+    let debug = format!("{p:?}");
+    let name: String = debug
+        .chars()
+        .take_while(|c| c.is_ascii_alphanumeric())
+        .collect();
+    name.to_ascii_lowercase()
+}
+
+/// Where a pattern was written, when the AST knows.
+pub fn span(p: &Pattern) -> Option<lang::source::Span> {
+    match p {
+        Pattern::Unsupported { span, .. } => *span,
+        _ => None,
+    }
+}
+
+/// POV-Ray's `CLIP_DENSITY`: 1 at the centre falling to 0 at distance 1, 0 beyond
+/// (and 1 for negative input).
+fn clip_density(r: f64) -> f64 {
+    if r < 0.0 {
+        1.0
+    } else if r > 1.0 {
+        0.0
+    } else {
+        1.0 - r
+    }
+}
+
+/// `radial`: the angle around the y axis as a fraction of a turn, from 0.25.
+fn radial(q: Vec3) -> f64 {
+    if q.x.abs() < 0.001 && q.z.abs() < 0.001 {
+        0.25
+    } else {
+        0.25 + (q.x.atan2(q.z) + std::f64::consts::PI) / std::f64::consts::TAU
+    }
+}
+
+/// The radius plus the arms' share of the angle around z (spiral1 / spiral2).
+fn spiral(q: Vec3, arms: f64) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, TAU};
+    let rad = (q.x * q.x + q.y * q.y).sqrt();
+    let phi = if rad == 0.0 {
+        0.0
+    } else if q.x < 0.0 {
+        3.0 * FRAC_PI_2 - (q.y / rad).asin()
+    } else {
+        FRAC_PI_2 + (q.y / rad).asin()
+    };
+    rad + arms * phi / TAU
+}
+
+fn triangle_wave(v: f64) -> f64 {
+    let f = v - v.floor();
+    if f < 0.5 {
+        2.0 * f
+    } else {
+        2.0 * (1.0 - f)
+    }
+}
+
+/// `square`: four colours on unit squares of the XZ plane.
+fn square(q: Vec3) -> f64 {
+    let odd_x = q.x.floor() as i64 & 1 == 1;
+    let odd_z = q.z.floor() as i64 & 1 == 1;
+    match (odd_x, odd_z) {
+        (true, true) => 2.0,
+        (true, false) => 3.0,
+        (false, true) => 1.0,
+        (false, false) => 0.0,
+    }
+}
+
+/// `triangular`: six colours on equilateral triangles of the XZ plane (side 1).
+fn triangular(q: Vec3) -> f64 {
+    const SQRT3: f64 = 1.732_050_807_568_877_2;
+    const SQRT3_2: f64 = 0.866_025_403_784_438_6;
+    let mut xs = q.x - 3.0 * (q.x / 3.0).floor();
+    let mut zs = q.z - SQRT3 * (q.z / SQRT3).floor();
+    let a = xs.floor();
+    xs -= a;
+    let mirrored = zs >= SQRT3_2;
+    if mirrored {
+        zs = SQRT3 - zs;
+    }
+    let k = 1.0 - xs;
+    let mut answer = if xs != 0.0 && k != 0.0 {
+        match ((zs / xs) < SQRT3, (zs / k) < SQRT3) {
+            (true, true) => 0.0,
+            (false, true) => 1.0,
+            (true, false) => 3.0,
+            // Cannot happen below the mirror line; POV-Ray leaves it unset.
+            (false, false) => 0.0,
+        }
+    } else {
+        1.0
+    };
+    answer = if answer as i64 & 1 == 1 {
+        (answer + 2.0 * a) % 6.0
+    } else {
+        (6.0 + answer - 2.0 * a) % 6.0
+    };
+    if mirrored {
+        answer = 5.0 - answer;
+    }
+    answer
+}
+
+/// `cubic`: six colours for the six pyramids around the axes.
+fn cubic(q: Vec3) -> f64 {
+    let (ax, ay, az) = (q.x.abs(), q.y.abs(), q.z.abs());
+    if q.x >= 0.0 && q.x >= ay && q.x >= az {
+        0.0
+    } else if q.y >= 0.0 && q.y >= ax && q.y >= az {
+        1.0
+    } else if q.z >= 0.0 && q.z >= ax && q.z >= ay {
+        2.0
+    } else if q.x < 0.0 && q.x <= -ay && q.x <= -az {
+        3.0
+    } else if q.y < 0.0 && q.y <= -ax && q.y <= -az {
+        4.0
+    } else {
+        5.0
+    }
+}
+
 /// Frequency, phase and wave shaping of a continuous pattern value (Evaluate_TPat).
 pub fn shape(value: f64, frequency: f64, phase: f64, wave: Wave) -> f64 {
     let mut v = value;
@@ -179,6 +375,42 @@ pub fn shape(value: f64, frequency: f64, phase: f64, wave: Wave) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn simple_continuous_patterns() {
+        let m = PatternModifiers::default();
+        let v = |f: PatternFn, p: Vec3| f.value(p, &m);
+        assert!((v(PatternFn::Spherical, Vec3::new(0.0, 0.25, 0.0)) - 0.75).abs() < 1e-12);
+        assert_eq!(v(PatternFn::Boxed, Vec3::splat(2.0)), 0.0);
+        assert!((v(PatternFn::Radial, Vec3::new(0.0, 0.0, -1.0)) - 0.25).abs() < 1e-4);
+        assert!((v(PatternFn::Onion, Vec3::new(1.5, 0.0, 0.0)) - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn discrete_tilings_cover_their_colours() {
+        let count = |f: fn(Vec3) -> f64, n: usize| {
+            let mut seen = vec![false; n];
+            for i in 0..400 {
+                let p = Vec3::new(
+                    (i % 20) as f64 * 0.37 - 3.0,
+                    0.0,
+                    (i / 20) as f64 * 0.41 - 4.0,
+                );
+                seen[f(p) as usize] = true;
+            }
+            seen.iter().filter(|&&s| s).count()
+        };
+        assert_eq!(count(square, 4), 4);
+        assert_eq!(count(triangular, 6), 6);
+        assert_eq!(cubic(Vec3::X), 0.0);
+        assert_eq!(cubic(-Vec3::Z), 5.0);
+    }
+
+    #[test]
+    fn keywords_for_messages() {
+        assert_eq!(keyword(&Pattern::Checker), "checker");
+        assert_eq!(keyword(&Pattern::Gradient(Vec3::X)), "gradient");
+    }
 
     #[test]
     fn checker_parity_and_boundaries() {

@@ -4,7 +4,7 @@
 //! colour map (§8.4).
 
 use crate::math::{Transform, Vec3};
-use crate::patterns::PatternFn;
+use crate::patterns::{self, PatternFn};
 use lang::ast::{self, Colour, Pattern, PatternModifiers, PigmentEntry};
 use lang::diag::Diagnostic;
 
@@ -50,12 +50,48 @@ fn default_list(kind: &Kind) -> &'static [Colour] {
     const RED: Colour = Colour::rgb(1.0, 0.0, 0.0);
     const MORTAR: Colour = Colour::rgb(0.5, 0.5, 0.5);
     const BRICK: Colour = Colour::rgb(0.6, 0.15, 0.15);
+    const SIX: [Colour; 6] = [
+        RED,
+        GREEN,
+        BLUE,
+        Colour::rgb(1.0, 1.0, 0.0),
+        Colour::rgb(0.0, 1.0, 1.0),
+        Colour::rgb(1.0, 0.0, 1.0),
+    ];
     match kind {
         Kind::Pattern(PatternFn::Checker) => &[BLUE, GREEN],
         Kind::Pattern(PatternFn::Hexagon) => &[BLUE, GREEN, RED],
         Kind::Pattern(PatternFn::Brick { .. }) => &[MORTAR, BRICK],
+        Kind::Pattern(PatternFn::Square) => &SIX[..4],
+        Kind::Pattern(PatternFn::Triangular | PatternFn::Cubic) => &SIX,
         _ => &[],
     }
+}
+
+/// Default colour maps of continuous patterns without one (pigment.cpp); others use
+/// black → white.
+fn default_map(kind: &Kind) -> Vec<(f64, Entry)> {
+    let entries: &[(f64, [f64; 3])] = match kind {
+        Kind::Pattern(PatternFn::Wood) => {
+            &[(0.6, [0.666, 0.312, 0.2]), (0.6, [0.4, 0.1333, 0.066])]
+        }
+        Kind::Pattern(PatternFn::Marble) => &[
+            (0.0, [0.9, 0.8, 0.8]),
+            (0.9, [0.9, 0.08, 0.08]),
+            (0.9, [0.0, 0.0, 0.0]),
+        ],
+        Kind::Pattern(PatternFn::Radial) => &[
+            (0.0, [0.0, 1.0, 1.0]),
+            (0.333, [1.0, 1.0, 0.0]),
+            (0.666, [1.0, 0.0, 1.0]),
+            (1.0, [0.0, 1.0, 1.0]),
+        ],
+        _ => &[(0.0, [0.0; 3]), (1.0, [1.0; 3])],
+    };
+    entries
+        .iter()
+        .map(|&(v, [r, g, b])| (v as f32 as f64, Entry::Colour(Colour::rgb(r, g, b))))
+        .collect()
 }
 
 impl Pigment {
@@ -71,12 +107,13 @@ impl Pigment {
             (Pattern::Solid(c), _) => Kind::Solid(*c),
             (_, Some(f)) => Kind::Pattern(f),
             (pattern, None) => {
-                if let Pattern::Unsupported { keyword, span } = pattern {
-                    warnings.push(Diagnostic::warning(
-                        format!("pattern '{keyword}' is not supported by the renderer; using its first colour"),
-                        *span,
-                    ));
-                }
+                warnings.push(Diagnostic::warning(
+                    format!(
+                        "pattern '{}' is not supported by the renderer; using its first colour",
+                        patterns::keyword(pattern)
+                    ),
+                    patterns::span(pattern),
+                ));
                 let first = p.map.first().map(|(_, e)| e).or(p.list.first());
                 Kind::Fallback(first.map_or(Colour::BLACK, first_colour))
             }
@@ -93,6 +130,11 @@ impl Pigment {
                 list.push(Entry::Colour(*c));
             }
         }
+        let map = if map.is_empty() {
+            default_map(&kind)
+        } else {
+            map
+        };
         Pigment {
             kind,
             inverse: (!p.transform.is_identity()).then(|| p.transform.inverse()),
@@ -123,12 +165,11 @@ impl Pigment {
         self.list.get(i).map_or(Colour::BLACK, |e| e.eval(q))
     }
 
-    /// Colour-map lookup (Search_Blend_Map); without a map the default black → white.
+    /// Colour-map lookup (Search_Blend_Map).
     fn blend(&self, v: f64, q: Vec3) -> Colour {
         let map = &self.map;
         if map.is_empty() {
-            let g = v.clamp(0.0, 1.0);
-            return Colour::rgb(g, g, g);
+            return Colour::BLACK;
         }
         let last = map.len() - 1;
         if v >= map[last].0 {

@@ -1,6 +1,6 @@
 //! Ray recursion (§2.3–§2.6, §5): trace-level and ADC bailout, nearest hit, the
 //! background for escaping rays, and the reflected and refracted child rays with the
-//! interior bookkeeping. Surface shading itself is in [`crate::shading`].
+//! interior bookkeeping. Surface shading itself is in the `shading` module.
 
 use crate::colour::Rgb;
 use crate::interior::InteriorList;

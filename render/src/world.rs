@@ -8,12 +8,13 @@ use crate::colour::Rgb;
 use crate::interior::InteriorList;
 use crate::lighting::Light;
 use crate::material::Material;
-use crate::math::{Ray, Vec3};
+use crate::math::{Aabb, Ray, Vec3};
 use crate::shapes::csg::{Csg, CsgKind};
 use crate::shapes::{boxes, cone, cylinder, disc, plane, sphere, torus, triangle};
 use crate::shapes::{Geometry, Hit, Leaf, Node};
 use crate::sky::Sky;
 use crate::stats::Stats;
+use crate::trace::MIN_ISECT_DEPTH;
 use lang::ast::{self, CsgOp, Interior, ObjectFlags, Scene, Shape};
 use lang::diag::Diagnostic;
 use lang::source::Span;
@@ -24,6 +25,34 @@ use std::collections::HashSet;
 pub struct TopObject {
     pub node: Node,
     pub flags: ObjectFlags,
+    /// `bounded_by` objects: a ray that neither hits nor starts inside each of them skips
+    /// the object (Ray_In_Bound).
+    pub bound: Vec<Node>,
+    /// The box the BVH uses: the object's, narrowed to its bounding objects'.
+    pub bounds: Aabb,
+}
+
+impl TopObject {
+    fn new(node: Node, flags: ObjectFlags, bound: Vec<Node>) -> TopObject {
+        let bounds = bound
+            .iter()
+            .fold(node.bounds(), |b, n| b.intersection(&n.bounds()));
+        TopObject {
+            node,
+            flags,
+            bound,
+            bounds,
+        }
+    }
+
+    /// Ray_In_Bound.
+    fn admits<'w>(&'w self, ray: &Ray, stats: &mut Stats, scratch: &mut Vec<Hit<'w>>) -> bool {
+        self.bound.iter().all(|b| {
+            scratch.clear();
+            b.hits(ray, stats, scratch);
+            scratch.iter().any(|h| h.t >= MIN_ISECT_DEPTH) || b.inside(ray.origin)
+        })
+    }
 }
 
 /// Scene-wide settings the tracer consults.
@@ -112,6 +141,8 @@ struct Builder {
     materials: Vec<Material>,
     interiors: Vec<Interior>,
     warnings: Warnings,
+    /// Off for geometry-only builds (parse-time queries): every leaf gets material 0.
+    shade: bool,
 }
 
 impl World {
@@ -120,6 +151,7 @@ impl World {
             materials: Vec::new(),
             interiors: vec![Interior::default()],
             warnings: Warnings::default(),
+            shade: true,
         };
         b.materials
             .push(Material::compile(&[], None, &mut Vec::new()));
@@ -140,11 +172,11 @@ impl World {
         let mut sky_warnings = Vec::new();
         let sky = Sky::new(scene, &mut sky_warnings);
         b.warnings.absorb(sky_warnings, None);
-        let (bounded, unbounded): (Vec<u32>, Vec<u32>) = (0..objects.len() as u32)
-            .partition(|&i| !objects[i as usize].node.bounds().is_unbounded());
+        let (bounded, unbounded): (Vec<u32>, Vec<u32>) =
+            (0..objects.len() as u32).partition(|&i| !objects[i as usize].bounds.is_unbounded());
         let boxes: Vec<_> = bounded
             .iter()
-            .map(|&i| objects[i as usize].node.bounds())
+            .map(|&i| objects[i as usize].bounds)
             .collect();
         let camera_interiors = objects
             .iter()
@@ -201,7 +233,7 @@ impl World {
         let mut best: Option<Hit<'w>> = None;
         let mut test = |index: u32, limit: f64, best: &mut Option<Hit<'w>>| -> f64 {
             let obj = &self.objects[index as usize];
-            if !vis.sees(&obj.flags) {
+            if !vis.sees(&obj.flags) || !obj.admits(ray, stats, scratch) {
                 return limit;
             }
             scratch.clear();
@@ -226,13 +258,14 @@ impl World {
     }
 }
 
-/// The geometry of one object on its own (materials and warnings discarded), for
+/// The geometry of one object on its own (no materials; warnings discarded), for
 /// parse-time queries.
 pub fn object_node(obj: &ast::Object) -> Option<Node> {
     let mut b = Builder {
-        materials: vec![Material::compile(&[], None, &mut Vec::new())],
+        materials: Vec::new(),
         interiors: vec![Interior::default()],
         warnings: Warnings::default(),
+        shade: false,
     };
     let root = Inherit {
         texture: &[],
@@ -298,6 +331,9 @@ impl Builder {
     }
 
     fn material_for(&mut self, obj: &ast::Object, inh: Inherit) -> u32 {
+        if !self.shade {
+            return 0;
+        }
         if obj.texture.is_empty() && obj.interior_texture.is_none() {
             if let Some(m) = inh.material {
                 return m;
@@ -348,7 +384,7 @@ impl Builder {
             children,
         } = &obj.shape
         {
-            if obj.clipped_by.is_empty() && !obj.flags.inverse {
+            if obj.clipped_by.is_empty() && obj.bounded_by.is_empty() && !obj.flags.inverse {
                 let child_inh = self.child_inherit(obj, inh);
                 for c in children {
                     self.top_level(c, child_inh, merge_flags(flags, c.flags), out);
@@ -357,7 +393,18 @@ impl Builder {
             }
         }
         if let Some(node) = self.node(obj, inh) {
-            out.push(TopObject { node, flags });
+            let root = Inherit {
+                texture: &[],
+                interior_texture: None,
+                interior: None,
+                material: Some(0),
+            };
+            let bound = obj
+                .bounded_by
+                .iter()
+                .filter_map(|b| self.node(b, root))
+                .collect();
+            out.push(TopObject::new(node, flags, bound));
         }
     }
 

@@ -40,6 +40,7 @@ fn object(shape: Shape, pigment: Colour, finish: Finish) -> Object {
             pigment: Pigment::solid(pigment),
             normal: None,
             finish,
+            pattern: None,
         }],
         interior_texture: None,
         interior: Interior::default(),
@@ -277,4 +278,29 @@ fn gamma_modes_write_the_reference_bytes() {
         assert_eq!(buf[0], byte);
     }
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bounded_by_skips_rays_that_miss_the_bound_and_no_image_hides_from_the_camera() {
+    let mut s = ortho_scene(Some(3.7));
+    let mut wall_obj = wall(0.0, Colour::WHITE, flat());
+    // Bound: a small box around the centre; rays elsewhere skip the wall.
+    wall_obj.bounded_by.push(object(
+        Shape::Box {
+            min: Vec3::new(-1.0, -1.0, -1.0),
+            max: Vec3::new(1.0, 1.0, 1.0),
+        },
+        Colour::BLACK,
+        flat(),
+    ));
+    s.objects.push(wall_obj);
+    let mut hidden = wall(-1.0, Colour::rgb(1.0, 0.0, 0.0), flat());
+    hidden.flags.no_image = true;
+    s.objects.push(hidden);
+    let img = render(&s, &opts()).image;
+    assert!(close(pixel(&img, 8, 4), [1.0; 3]), "inside the bound");
+    assert!(
+        close(pixel(&img, 0, 0), [0.0; 3]),
+        "outside the bound, no_image wall unseen"
+    );
 }

@@ -287,14 +287,21 @@ impl<'a> Lexer<'a> {
                 ));
             }
         }
+        let mut end = self.pos;
+        // As in POV-Ray, `e` and a sign belong to the number even without exponent
+        // digits (`1e+` is 1).
         if matches!(self.at(self.pos), b'e' | b'E') {
-            let sign = matches!(self.at(self.pos + 1), b'+' | b'-') as usize;
-            if self.at(self.pos + 1 + sign).is_ascii_digit() {
-                self.pos += 1 + sign;
-                self.digits();
+            self.pos += 1;
+            if matches!(self.at(self.pos), b'+' | b'-') {
+                self.pos += 1;
+            }
+            let digits = self.pos;
+            self.digits();
+            if self.pos > digits {
+                end = self.pos;
             }
         }
-        self.text[start..self.pos]
+        self.text[start..end]
             .parse()
             .map_err(|_| self.err("Illegal floating-point number.", start, self.pos))
     }

@@ -61,7 +61,14 @@ fn rgb_form(p: &mut Parser, kw: &'static str) -> PResult<[f64; 5]> {
         c[3] = 0.0;
     }
     if srgb {
-        c[..3].iter_mut().for_each(|x| *x = srgb_to_linear(*x));
+        // sRGB values are re-encoded into the working gamma, which must be known by now.
+        let Some(gamma) = p.assumed_gamma() else {
+            let msg = "Cannot parse sRGB colors before assumed_gamma has been set.";
+            return Err(p.error(msg, at));
+        };
+        c[..3]
+            .iter_mut()
+            .for_each(|x| *x = srgb_to_linear(*x).powf(1.0 / gamma));
     }
     Ok(c)
 }
@@ -74,5 +81,28 @@ mod tests {
     fn srgb_decoding_is_the_standard_curve() {
         assert!((srgb_to_linear(0.5) - 0.214_041).abs() < 1e-6);
         assert_eq!(srgb_to_linear(0.0), 0.0);
+    }
+
+    fn srgb_half(gamma: Option<f64>) -> Result<f64, String> {
+        let file =
+            crate::source::SourceFile::new("c.pov".into(), "c.pov".into(), "srgb 0.5".into());
+        let mut p = Parser::new(crate::ParseOptions::default(), file);
+        if let Some(g) = gamma {
+            p.set_assumed_gamma(g);
+        }
+        p.parse_colour().map(|c| c.r).map_err(|d| d.message)
+    }
+
+    #[test]
+    fn srgb_colours_go_into_the_working_gamma_once_it_is_known() {
+        assert!((srgb_half(Some(1.0)).unwrap() - 0.214_041).abs() < 1e-6);
+        // With assumed_gamma 2.2 the working value re-encodes the linear one.
+        let g22 = srgb_half(Some(2.2)).unwrap();
+        assert!((g22 - 0.214_041_f64.powf(1.0 / 2.2)).abs() < 1e-6);
+        let err = srgb_half(None).unwrap_err();
+        assert!(
+            err.starts_with("Cannot parse sRGB colors before assumed_gamma"),
+            "{err}"
+        );
     }
 }

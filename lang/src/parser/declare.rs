@@ -9,6 +9,14 @@ use crate::lexer::TokenKind;
 use crate::source::Span;
 use std::rc::Rc;
 
+/// A `deprecated [once] "message"` identifier.
+#[derive(Debug)]
+pub(crate) struct Deprecation {
+    message: String,
+    once: bool,
+    warned: bool,
+}
+
 const SEMICOLON_REQUIRED: &str = "All #declares of float, vector, and color require semi-colon \
                                   ';' at end if the language version is set to 3.5 or higher.";
 
@@ -19,16 +27,22 @@ impl Parser {
         // table is still open.
         let depth = self.symbols.top();
         let mut t = self.raw()?;
+        let mut deprecation = None;
         if t.kind == TokenKind::Keyword("deprecated") {
-            // `deprecated [once] "message"`: povrs accepts it and does not warn on use.
-            if self
+            // `deprecated [once] "message"`: every later use warns with the message.
+            let once = self
                 .stream
                 .raw_peek()
-                .is_some_and(|t| t.kind == TokenKind::Keyword("once"))
-            {
+                .is_some_and(|t| t.kind == TokenKind::Keyword("once"));
+            if once {
                 self.raw()?;
             }
-            self.parse_string()?;
+            let message = self.parse_string()?;
+            deprecation = Some(Deprecation {
+                message,
+                once,
+                warned: false,
+            });
             t = self.raw()?;
         }
         let name = match &t.kind {
@@ -39,6 +53,9 @@ impl Parser {
                 return Err(self.error(msg, t.span));
             }
         };
+        if let Some(d) = deprecation {
+            self.deprecated.insert(name.clone(), d);
+        }
         let subs = if self.peek_is_punct("[")? {
             Some(self.parse_subscripts()?)
         } else {
@@ -61,6 +78,19 @@ impl Parser {
             self.eat_raw_semicolon()?;
         }
         Ok(())
+    }
+
+    /// Warns when `name`, used at `span`, was declared `deprecated`.
+    pub(crate) fn note_use(&mut self, name: &str, span: Span) {
+        let Some(d) = self.deprecated.get_mut(name) else {
+            return;
+        };
+        if d.once && d.warned {
+            return;
+        }
+        d.warned = true;
+        let message = d.message.clone();
+        self.warn(message, span);
     }
 
     /// Consumes an optional `;` without carrying out a directive that may follow it (so a

@@ -10,7 +10,17 @@ const MAX_VERSION: i64 = 370;
 
 impl Parser {
     /// Carries out the directive whose `#` (at `hash`) was just read.
+    ///
+    /// A directive met while another one reads its arguments runs inside it (`#declare A =
+    /// M()` with directives in `M`), so input like `#while (1) #declare A = #end` nests
+    /// without end: [`Parser::nested`] turns that into an error.
     pub(crate) fn directive(&mut self, hash: Span) -> PResult<()> {
+        let msg = "Too deeply nested directives: a directive is left unfinished each time \
+                   round (a #declare without a value inside a loop?).";
+        self.nested(hash, msg, |p| p.directive_inner(hash))
+    }
+
+    fn directive_inner(&mut self, hash: Span) -> PResult<()> {
         let t = self.raw()?;
         let span = Span {
             start: hash.start,

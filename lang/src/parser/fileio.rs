@@ -61,12 +61,21 @@ impl Parser {
             TokenKind::Ident(n) => Ok((n.clone(), t.span)),
             other => {
                 let msg = format!(
-                    "Expected file identifier, {} found instead",
+                    "Expected 'file identifier', {} found instead",
                     self.describe(other)
                 );
                 Err(self.error(msg, t.span))
             }
         }
+    }
+
+    /// The error for a name that is no open file, worded as POV-Ray does.
+    fn not_a_file(&self, name: &str, span: Span) -> Box<crate::diag::Diagnostic> {
+        let found = self.describe(&TokenKind::Ident(name.into()));
+        self.error(
+            format!("Expected 'file identifier', {found} found instead"),
+            span,
+        )
     }
 
     /// `#fopen Name "file" read|write|append`.
@@ -107,7 +116,8 @@ impl Parser {
 
     fn open_for_reading(&mut self, file: &str, at: Span) -> PResult<OpenFile> {
         let Some((opened, path)) = self.find_file(file, &[]) else {
-            return Err(self.error(format!("Cannot open file {file} for reading."), at));
+            self.warn_not_found(file, at);
+            return Err(self.error(format!("Cannot open user file {file} (read)."), at));
         };
         let text = std::fs::read(&path)
             .map(|b| String::from_utf8_lossy(&b).into_owned())
@@ -162,7 +172,8 @@ impl Parser {
                     Some(span),
                 ))
             }),
-            _ => Err(self.error(format!("'{name}' is not a file opened for writing."), span)),
+            Some(_) => Err(self.error(format!("'{name}' is not a file opened for writing."), span)),
+            None => Err(self.not_a_file(&name, span)),
         }
     }
 
@@ -214,8 +225,14 @@ impl Parser {
     }
 
     fn read_item(&mut self, file: &str, span: Span) -> PResult<Option<Value>> {
-        if !matches!(self.files.get(file), Some(OpenFile::Read { .. })) {
-            return Err(self.error(format!("'{file}' is not a file opened for reading."), span));
+        match self.files.get(file) {
+            Some(OpenFile::Read { .. }) => {}
+            Some(_) => {
+                let msg = format!("'{file}' is not a file opened for reading.");
+                return Err(self.error(msg, span));
+            }
+            // Also after the end of the file, which closed it.
+            None => return Err(self.not_a_file(file, span)),
         }
         let mut t = self.read_token(file);
         if matches!(&t, Some(t) if t.kind == TokenKind::Punct(",")) {

@@ -31,6 +31,14 @@ impl Parser {
         None
     }
 
+    /// POV-Ray's "Possible Parse Error" before it fails to open a file.
+    pub(crate) fn warn_not_found(&mut self, name: &str, at: Span) {
+        self.warn_possible_error(
+            format!("Cannot find file '{name}', even after trying to append file type extension."),
+            at,
+        );
+    }
+
     /// `#include "file"`.
     pub(crate) fn dir_include(&mut self, span: Span) -> PResult<()> {
         let t = self.peek()?.clone();
@@ -51,12 +59,7 @@ impl Parser {
             return Err(self.error(msg, at));
         }
         let Some((opened, path)) = self.find_file(&name, &[".inc"]) else {
-            self.warn(
-                format!(
-                    "Cannot find file '{name}', even after trying to append file type extension."
-                ),
-                t.span,
-            );
+            self.warn_not_found(&name, t.span);
             return Err(self.error(format!("Cannot open include file {name}."), t.span));
         };
         let text = match std::fs::read(&path) {

@@ -22,11 +22,10 @@ impl Parser {
         }
     }
 
-    fn raw_punct(&mut self, p: &str) -> PResult<bool> {
+    fn raw_punct(&mut self, p: &str) -> PResult<()> {
         let t = self.raw()?;
         match t.kind {
-            TokenKind::Punct(q) if q == p => Ok(true),
-            TokenKind::Punct(",") if p == ")" => Ok(false),
+            TokenKind::Punct(q) if q == p => Ok(()),
             ref other => {
                 let msg = format!("Expected '{p}', {} found instead", self.describe(other));
                 Err(self.error(msg, t.span))
@@ -38,18 +37,19 @@ impl Parser {
     pub(crate) fn dir_macro(&mut self, span: Span) -> PResult<()> {
         let (name, _) = self.raw_ident("macro name")?;
         self.raw_punct("(")?;
+        // Commas are separators POV-Ray does not insist on: `(A B)` and `(A, B,)` are
+        // accepted as well (shapes3.inc has a trailing comma).
         let mut params = Vec::new();
-        if self
-            .stream
-            .raw_peek()
-            .is_some_and(|t| t.kind == TokenKind::Punct(")"))
-        {
-            self.raw()?;
-        } else {
-            loop {
-                params.push(self.raw_ident("parameter name")?.0);
-                if self.raw_punct(")")? {
-                    break;
+        loop {
+            let t = self.raw()?;
+            match &t.kind {
+                TokenKind::Punct(")") => break,
+                TokenKind::Punct(",") if !params.is_empty() => {}
+                TokenKind::Ident(n) => params.push(n.clone()),
+                other => {
+                    let found = self.describe(other);
+                    let msg = format!("Expected parameter name, {found} found instead");
+                    return Err(self.error(msg, t.span));
                 }
             }
         }
@@ -78,20 +78,10 @@ impl Parser {
             return Err(self.error(msg, at));
         }
         self.expect_punct("(")?;
-        let mut args = Vec::with_capacity(m.params.len());
-        if !self.eat_punct(")")? {
-            // A missing comma is accepted while parameters remain, as in POV-Ray
-            // (`Align_Object(Center_Object(O, x) -y, 0)`).
-            loop {
-                args.push(self.macro_arg()?);
-                let more = self.eat_punct(",")?
-                    || (args.len() < m.params.len() && !self.peek_is_punct(")")?);
-                if !more {
-                    break;
-                }
-            }
-            self.expect_punct(")")?;
-        }
+        // The body's frame is pushed only after the arguments, so calls in arguments
+        // (`M(M(M(1)))`) are limited by the expansion nesting, not by MAX_MACRO_DEPTH.
+        let msg = "Too deeply nested macro calls in macro arguments.";
+        let args = self.nested(at, msg, |p| p.macro_args(&m))?;
         if args.len() != m.params.len() {
             let (want, got) = (m.params.len(), args.len());
             let msg = if got < want {
@@ -124,6 +114,26 @@ impl Parser {
         Ok(())
     }
 
+    /// The arguments of a call to `m`, up to and including the `)`.
+    fn macro_args(&mut self, m: &Macro) -> PResult<Vec<Entry>> {
+        let mut args = Vec::with_capacity(m.params.len());
+        if self.eat_punct(")")? {
+            return Ok(args);
+        }
+        // A missing comma is accepted while parameters remain, as in POV-Ray
+        // (`Align_Object(Center_Object(O, x) -y, 0)`).
+        loop {
+            args.push(self.macro_arg()?);
+            let more = self.eat_punct(",")?
+                || (args.len() < m.params.len() && !self.peek_is_punct(")")?);
+            if !more {
+                break;
+            }
+        }
+        self.expect_punct(")")?;
+        Ok(args)
+    }
+
     /// One argument: a lone identifier is passed by reference, anything else by value.
     fn macro_arg(&mut self) -> PResult<Entry> {
         let t = self.peek()?.clone();
@@ -133,10 +143,20 @@ impl Parser {
                 .raw_peek()
                 .is_some_and(|r| matches!(r.kind, TokenKind::Punct(",") | TokenKind::Punct(")")));
             if lone {
+                // A name local to a macro whose body ends right here (`N(M(1))` where `M`
+                // ends with its parameter) is passed by value: its table is about to go.
+                let lasting =
+                    self.symbols.top() - self.stream.ending_tables().min(self.symbols.top());
                 return match self.symbols.locate(n) {
-                    Some((table, name)) => {
+                    Some((table, name)) if table <= lasting => {
                         self.next()?;
                         Ok(Entry::Ref { table, name })
+                    }
+                    Some(_) => {
+                        let v = self.symbols.get(n).cloned();
+                        self.next()?;
+                        let v = v.ok_or_else(|| self.unexpected("macro argument"))?;
+                        Ok(Entry::Value(v))
                     }
                     None => Err(self.error(
                         format!(

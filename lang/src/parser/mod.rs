@@ -53,6 +53,10 @@ pub type ItemHook = fn(&mut Parser) -> PResult<Option<Value>>;
 
 /// Nested macro calls allowed before "runaway recursion" is reported.
 pub const MAX_MACRO_DEPTH: usize = 300;
+/// Directives and macro calls that may start while another one is still reading its
+/// arguments (`#declare A = M(M(1))`): each is a level of recursion in the interpreter.
+/// Above the macro limit, since every macro call in a `#declare` adds a level.
+pub const MAX_NESTED_EXPANSIONS: u32 = 1000;
 /// Nested include files allowed.
 pub const MAX_INCLUDE_DEPTH: usize = 64;
 
@@ -67,6 +71,7 @@ pub struct Parser {
     pub defaults: ast::Texture,
     pub(crate) version: f64,
     pub(crate) version_set: bool,
+    assumed_gamma: Option<f64>,
     pub(crate) item_hook: ItemHook,
     /// Everything `#debug` printed, in order.
     pub(crate) debug_log: String,
@@ -74,8 +79,12 @@ pub struct Parser {
     pub(crate) console: Option<crate::diag::DebugConsole>,
     pub(crate) rand_streams: Vec<u32>,
     pub(crate) expr_depth: u32,
+    /// Directives and macro calls running inside another one's arguments.
+    nesting: u32,
     /// Files opened by `#fopen`, by identifier.
     pub(crate) files: std::collections::HashMap<std::rc::Rc<str>, fileio::OpenFile>,
+    /// Identifiers declared `deprecated`, by name.
+    pub(crate) deprecated: std::collections::HashMap<std::rc::Rc<str>, declare::Deprecation>,
 }
 
 impl Parser {
@@ -97,12 +106,15 @@ impl Parser {
             // `+MV` counts as a version setting, as in POV-Ray ("unless already specified
             // via an INI option").
             version_set,
+            assumed_gamma: None,
             item_hook: crate::scene::parse_declared_item,
             debug_log: String::new(),
             console: None,
             rand_streams: Vec::new(),
             expr_depth: 0,
+            nesting: 0,
             files: Default::default(),
+            deprecated: Default::default(),
         };
         p.predeclare(&name);
         p
@@ -153,6 +165,15 @@ impl Parser {
     /// The language version in force (`#version`, else `+MV`, else 3.7).
     pub fn language_version(&self) -> f64 {
         self.version
+    }
+    /// Records `assumed_gamma` (the scene grammar calls this for the first one): `srgb`
+    /// colours are converted into this working gamma, and are an error before it is known.
+    pub fn set_assumed_gamma(&mut self, gamma: f64) {
+        self.assumed_gamma.get_or_insert(gamma);
+    }
+    /// The `assumed_gamma` set so far, if any.
+    pub fn assumed_gamma(&self) -> Option<f64> {
+        self.assumed_gamma
     }
     /// Whether any `#version` directive has been seen.
     pub fn version_set(&self) -> bool {
@@ -362,6 +383,23 @@ impl Parser {
         }
     }
 
+    /// Runs `f` one expansion level deeper, or fails with `message` at `at` when that
+    /// would pass [`MAX_NESTED_EXPANSIONS`] (so runaway input cannot exhaust the stack).
+    pub(crate) fn nested<T>(
+        &mut self,
+        at: Span,
+        message: &str,
+        f: impl FnOnce(&mut Parser) -> PResult<T>,
+    ) -> PResult<T> {
+        if self.nesting >= MAX_NESTED_EXPANSIONS {
+            return Err(self.error(message, at));
+        }
+        self.nesting += 1;
+        let r = f(self);
+        self.nesting -= 1;
+        r
+    }
+
     /// An error at `span`, with the current include and macro chain attached.
     pub fn error(&self, message: impl Into<String>, span: Span) -> Box<Diagnostic> {
         let mut d = Diagnostic::error(message, Some(span));
@@ -370,7 +408,13 @@ impl Parser {
     }
     /// Records a warning (with the chain); the same message at the same place is kept once.
     pub fn warn(&mut self, message: impl Into<String>, span: Span) {
-        let mut d = Diagnostic::warning(message, Some(span));
+        self.record(Diagnostic::warning(message, Some(span)));
+    }
+    /// A warning POV-Ray shows as "Possible Parse Error" (once per message and place).
+    pub fn warn_possible_error(&mut self, message: impl Into<String>, span: Span) {
+        self.record(Diagnostic::possible_error(message, Some(span)));
+    }
+    fn record(&mut self, mut d: Diagnostic) {
         if self.warned.insert((d.message.clone(), d.span)) {
             d.chain = self.stream.chain();
             self.diagnostics.push(d);
@@ -408,6 +452,7 @@ fn default_texture() -> ast::Texture {
         pigment: ast::Pigment::solid(Colour::BLACK),
         normal: None,
         finish: ast::Finish::default(),
+        pattern: None,
     }
 }
 

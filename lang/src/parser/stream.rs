@@ -152,6 +152,17 @@ impl Stream {
         f.tokens.get(f.pos)
     }
 
+    /// How many symbol tables leaving the exhausted frames on top will pop (those frames
+    /// end before the next raw token).
+    pub(crate) fn ending_tables(&self) -> usize {
+        self.frames
+            .iter()
+            .rev()
+            .take_while(|f| f.pos >= f.end)
+            .filter(|f| f.own_table)
+            .count()
+    }
+
     /// Steps the top frame back over the raw token just read (it must come from that frame).
     pub(crate) fn unread(&mut self) {
         let f = self.top();
@@ -249,7 +260,12 @@ impl Parser {
                 TokenKind::Punct("#") => self.directive(t.span)?,
                 TokenKind::Ident(name) => match self.symbols.get_macro(name) {
                     Some(m) => self.invoke_macro(m, t.span)?,
-                    None => return Ok(t),
+                    None => {
+                        if !self.deprecated.is_empty() {
+                            self.note_use(name, t.span);
+                        }
+                        return Ok(t);
+                    }
                 },
                 _ => return Ok(t),
             }

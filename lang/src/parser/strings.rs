@@ -48,7 +48,7 @@ pub(super) fn parse_string(p: &mut Parser) -> PResult<String> {
             Ok(Value::Str(s)) => Ok(s),
             Ok(v) => {
                 let msg = format!(
-                    "Expected string expression, {} found instead",
+                    "Expected 'string expression', {} found instead",
                     v.type_name()
                 );
                 Err(p.error(msg, t.span))

@@ -386,3 +386,59 @@ fn splines_inside_function_bodies() {
     let src = "#declare S = spline { linear_spline 0, <0,0>, 1, <2,4> } #declare F = function { S(x).y * 10 } #debug str(F(0.5, 0, 0), 0, 0)";
     assert_eq!(debug(src), "20");
 }
+
+#[test]
+fn deprecated_identifiers_warn_on_use() {
+    let warnings = |src: &str| -> Vec<(String, u32)> {
+        let e = run(src);
+        e.diagnostics
+            .iter()
+            .map(|d| (d.message.clone(), d.span.map_or(0, |s| s.start)))
+            .collect()
+    };
+    let every = "#declare deprecated \"old\" T = 1; #declare A = T + T;";
+    assert_eq!(
+        warnings(every),
+        vec![("old".to_string(), 46), ("old".to_string(), 50)]
+    );
+    let once = "#declare deprecated once \"old\" T = 1; #declare A = T + T;";
+    assert_eq!(warnings(once), vec![("old".to_string(), 51)]);
+}
+
+#[test]
+fn exponent_without_digits_belongs_to_the_number() {
+    assert_eq!(eval("1e+ + 2e"), "3.0000000000");
+    assert_eq!(eval("1.5e-1"), "0.1500000000");
+}
+
+#[test]
+fn unfinished_directives_in_a_loop_end_with_an_error() {
+    let msg = error("#while (1) #declare A = #end");
+    assert!(msg.starts_with("Too deeply nested directives"), "{msg}");
+}
+
+#[test]
+fn macro_calls_nested_in_arguments_end_with_an_error() {
+    let deep = format!(
+        "#macro M(A) A #end #declare A = {}1{};",
+        "M(".repeat(1500),
+        ")".repeat(1500)
+    );
+    assert_eq!(
+        error(&deep),
+        "Too deeply nested macro calls in macro arguments."
+    );
+    let fine = format!(
+        "#macro M(A) A #end #debug str({}1{}, 0, 0)",
+        "M(".repeat(200),
+        ")".repeat(200)
+    );
+    assert_eq!(debug(&fine), "1");
+}
+
+#[test]
+fn a_parameter_that_ends_a_macro_body_passes_by_value() {
+    let src = "#macro M(A) A #end #macro N(B) B #end #declare X = N(M(1)); \
+               #debug str(X, 0, 0) #debug str(M(M(M(2))), 0, 0)";
+    assert_eq!(debug(src), "12");
+}

@@ -22,8 +22,7 @@ mod texture;
 mod tokens;
 mod transform;
 
-use crate::ast::{Camera, Colour, GlobalSettings, Normal, Pattern, Scene, Shape};
-use crate::math::Transform;
+use crate::ast::{Camera, Colour, GlobalSettings, Normal, Scene, Shape};
 use crate::parser::{PResult, Parser, Value};
 use tokens::{expected, parse_int, peek_keyword, skip_block_with_warning};
 
@@ -200,6 +199,11 @@ pub fn parse_declared_item(p: &mut Parser) -> PResult<Option<Value>> {
             p.next()?;
             Value::ColourMap(texture::pigment::parse_colour_map(p)?)
         }
+        "pigment_map" => {
+            // Travels as a colour-map value: both are lists of pigment entries.
+            p.next()?;
+            Value::ColourMap(texture::pigment::parse_pigment_map(p)?)
+        }
         "material" => {
             p.next()?;
             texture::parse_declared_material(p, span)?
@@ -222,10 +226,8 @@ pub fn parse_declared_item(p: &mut Parser) -> PResult<Option<Value>> {
 /// `normal {}` without a pattern: a constant pattern, i.e. no perturbation.
 fn flat_normal() -> Normal {
     Normal {
-        pattern: Pattern::Solid(Colour::BLACK),
         amount: 0.0,
-        modifiers: Default::default(),
-        transform: Transform::IDENTITY,
+        ..Normal::default()
     }
 }
 

@@ -89,6 +89,68 @@ fn collect(dir: &Path, out: &mut Vec<PathBuf>) {
 /// comment starters, a directive hash and non-ASCII.
 const SPICE: &[u8] = b"{}[]()<>,;=+-*/?:!&|.#\"\\0123456789eE_xyz \n\t\x00\xc3\xa9";
 
+/// Whole words and fragments to insert at token boundaries: directives, block openers,
+/// and constructs that recurse or loop.
+const WORDS: &[&str] = &[
+    "#declare X = ",
+    "#local ",
+    "#macro M(A) ",
+    "#end ",
+    "#if (",
+    "#else ",
+    "#while (1) ",
+    "#for (I, 0, 9) ",
+    "#switch (",
+    "#case (",
+    "#break ",
+    "#include \"",
+    "#undef ",
+    "#version ",
+    "#fopen F \"f.txt\" read ",
+    "#read (F, V) ",
+    "#debug ",
+    "#error ",
+    "M(",
+    "array[",
+    "] ",
+    "{ ",
+    "} ",
+    "( ",
+    ") ",
+    "< ",
+    "> ",
+    ", ",
+    "; ",
+    "function { ",
+    "spline { ",
+    "object { ",
+    "union { ",
+    "pigment { ",
+    "texture { ",
+    "sphere { ",
+    "1e999 ",
+    "-1 ",
+    "0 ",
+    "\"",
+    "/*",
+    "//",
+    "concat(",
+    "str(",
+    "vstr(3, ",
+    "chr(",
+    "substr(",
+    "dimensions(",
+    "defined(",
+    "rand(",
+    "seed(",
+    "x.",
+    ".x ",
+    "[1] ",
+    "[-1] ",
+    "[9999999999] ",
+    "pow(10, 400) ",
+];
+
 /// Token boundaries (start offsets of maximal runs of non-space and of space).
 fn tokens(b: &[u8]) -> Vec<usize> {
     let mut starts = vec![0];
@@ -112,7 +174,7 @@ fn mutate_once(rng: &mut Rng, b: &mut Vec<u8>) {
         let i = rng.below(t.len() - 1);
         t[i]..t[i + 1]
     };
-    match rng.below(7) {
+    match rng.below(10) {
         0 | 1 => {
             let i = rng.below(b.len());
             b[i] = SPICE[rng.below(SPICE.len())];
@@ -128,7 +190,11 @@ fn mutate_once(rng: &mut Rng, b: &mut Vec<u8>) {
         }
         4 => {
             let (r1, r2) = (tok(rng), tok(rng));
-            let (a, c) = if r1.start <= r2.start { (r1, r2) } else { (r2, r1) };
+            let (a, c) = if r1.start <= r2.start {
+                (r1, r2)
+            } else {
+                (r2, r1)
+            };
             if a.end <= c.start {
                 let mut out = b[..a.start].to_vec();
                 out.extend_from_slice(&b[c.clone()]);
@@ -142,6 +208,18 @@ fn mutate_once(rng: &mut Rng, b: &mut Vec<u8>) {
             let i = rng.below(b.len());
             b.insert(i, SPICE[rng.below(SPICE.len())]);
         }
+        6 | 7 => {
+            let at = tok(rng).start;
+            let w = WORDS[rng.below(WORDS.len())].as_bytes();
+            b.splice(at..at, w.iter().copied());
+        }
+        8 => {
+            // A long stretch repeated: deeper nesting, longer loops.
+            let (r1, r2) = (tok(rng), tok(rng));
+            let (lo, hi) = (r1.start.min(r2.start), r1.end.max(r2.end));
+            let copy = b[lo..hi].to_vec();
+            b.splice(hi..hi, copy);
+        }
         _ => b.truncate(rng.below(b.len())),
     }
 }
@@ -151,12 +229,14 @@ pub fn input(corpus: &[(PathBuf, String)], seed: u64, index: u64) -> (String, St
     let mut rng = Rng::new(seed ^ index.wrapping_mul(0xD1B5_4A32_D192_ED03));
     let (path, text) = &corpus[rng.below(corpus.len())];
     let mut b = text.as_bytes().to_vec();
-    for _ in 0..1 + rng.below(4) {
+    // Mostly a few edits (the input stays close to a real scene), sometimes many.
+    let edits = if rng.below(4) == 0 { 30 } else { 4 };
+    for _ in 0..1 + rng.below(edits) {
         mutate_once(&mut rng, &mut b);
     }
-    let name = path.file_name().map_or("fuzz.pov".into(), |n| {
-        n.to_string_lossy().into_owned()
-    });
+    let name = path
+        .file_name()
+        .map_or("fuzz.pov".into(), |n| n.to_string_lossy().into_owned());
     (name, String::from_utf8_lossy(&b).into_owned())
 }
 
@@ -164,10 +244,7 @@ pub fn input(corpus: &[(PathBuf, String)], seed: u64, index: u64) -> (String, St
 /// a short timeout.
 pub fn options(timeout: Duration) -> ParseOptions {
     ParseOptions {
-        library_paths: vec![
-            PathBuf::from(INCLUDE_DIR),
-            PathBuf::from(EXAMPLES_DIR),
-        ],
+        library_paths: vec![PathBuf::from(INCLUDE_DIR), PathBuf::from(EXAMPLES_DIR)],
         image_width: 160,
         image_height: 120,
         parse_timeout: Some(timeout),

@@ -40,15 +40,12 @@ impl Collector {
                 .push(format!("unknown option '{key}'; ignored"));
             return Ok(());
         };
+        // Full INI dumps write `Key=` for options left at their default.
+        let may_be_empty = matches!(
+            opt,
+            Opt::NoEffect | Opt::ShellCommand | Opt::Unsupported | Opt::InputFile | Opt::OutputFile
+        );
         for value in values {
-            let may_be_empty = matches!(
-                opt,
-                Opt::NoEffect
-                    | Opt::ShellCommand
-                    | Opt::Unsupported
-                    | Opt::InputFile
-                    | Opt::OutputFile
-            );
             if value.trim().is_empty() && !may_be_empty {
                 return Err(format!("option '{key}' has no value"));
             }

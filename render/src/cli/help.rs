@@ -26,6 +26,7 @@ POV-Ray switches (+ turns on or sets, - turns off; letters in any case):
   +V -V           statistics and timing on stderr / quiet
   +D -D           display (accepted; there is no preview window)
   Declare=NAME=VALUE   predeclare a float
+  File_Gamma=<g>|sRGB  output transfer curve (default sRGB; 1.0 = linear)
   file.ini        read INI options (Width=, Antialias=on, Library_Path=, ...)
 
 Plain options:

@@ -5,6 +5,7 @@
 
 use super::collect::Collector;
 use super::options::Opt;
+use super::paths;
 use super::table::ini_key;
 use std::path::PathBuf;
 
@@ -22,7 +23,9 @@ const MAX_DEPTH: usize = 16;
 /// Finds, reads and applies an INI file.
 pub fn read(c: &mut Collector, spec: &str) -> Result<(), String> {
     let (name, section) = split_section(spec);
-    let path = locate(name, &c.settings.library_paths)
+    // The name as given, then with `.ini` added.
+    let candidates = [PathBuf::from(name), PathBuf::from(format!("{name}.ini"))];
+    let path = paths::search(&candidates, &c.settings.library_paths)
         .ok_or_else(|| format!("cannot open INI file '{name}'"))?;
     let text = std::fs::read(&path)
         .map_err(|e| format!("cannot read INI file '{}': {e}", path.display()))?;
@@ -42,19 +45,6 @@ pub fn read(c: &mut Collector, spec: &str) -> Result<(), String> {
     );
     c.ini_stack.pop();
     result
-}
-
-/// The name as given, then with `.ini` added, then both inside each library path.
-fn locate(name: &str, library: &[PathBuf]) -> Option<PathBuf> {
-    let candidates = [PathBuf::from(name), PathBuf::from(format!("{name}.ini"))];
-    let in_library = library
-        .iter()
-        .flat_map(|dir| candidates.iter().map(move |c| dir.join(c)));
-    candidates
-        .iter()
-        .cloned()
-        .chain(in_library)
-        .find(|p| p.is_file())
 }
 
 /// Applies the text of an INI file; `file` names it in messages.

@@ -1,6 +1,7 @@
-//! Where files come from and go: the scene path (`.pov` added when there is no extension),
-//! the output path (POV-Ray's default name in the current directory, `.png` added when
-//! missing) and the include search path when none was given.
+//! Where files come from and go: the scene file (`.pov` added when there is no extension,
+//! searched in the library path too), the output path (POV-Ray's default name in the
+//! current directory, `.png` added when missing) and the include search path when none
+//! was given.
 
 use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
@@ -8,18 +9,32 @@ use std::path::{Path, PathBuf};
 /// The POV-Ray 3.7 include files on this machine (Debian's `povray-includes`).
 pub const SYSTEM_INCLUDE: &str = "/usr/share/povray-3.7/include";
 
-/// `scene` → `scene.pov`, unless only the name without extension exists.
-pub fn scene_path(raw: &str) -> PathBuf {
+/// The scene file for `raw` (`scene` → `scene.pov` unless only `scene` exists), looked up
+/// like POV-Ray: in the current directory, then, for a relative name, in each of `library`.
+/// `Err` holds the name that was expected in the current directory.
+pub fn locate_scene(raw: &str, library: &[PathBuf]) -> Result<PathBuf, PathBuf> {
     let given = PathBuf::from(raw);
-    if given.extension().is_some() {
-        return given;
-    }
-    let with_pov = PathBuf::from(format!("{raw}.pov"));
-    if !with_pov.exists() && given.is_file() {
-        given
-    } else {
-        with_pov
-    }
+    let candidates = match given.extension() {
+        Some(_) => vec![given],
+        None => vec![PathBuf::from(format!("{raw}.pov")), given],
+    };
+    search(&candidates, library).ok_or_else(|| candidates[0].clone())
+}
+
+/// The first of `candidates` that is a file in the current directory, else (relative ones)
+/// in the first of `library` that has one. POV-Ray finds scenes and INI files this way.
+pub fn search(candidates: &[PathBuf], library: &[PathBuf]) -> Option<PathBuf> {
+    let in_library = library.iter().flat_map(|dir| {
+        candidates
+            .iter()
+            .filter(|c| c.is_relative())
+            .map(move |c| dir.join(c))
+    });
+    candidates
+        .iter()
+        .cloned()
+        .chain(in_library)
+        .find(|p| p.is_file())
 }
 
 /// The image file for `scene` given `+O`/`Output_File_Name` (`raw`); never the scene
@@ -88,13 +103,22 @@ mod tests {
     use super::*;
 
     #[test]
-    fn scene_gets_pov_extension() {
+    fn scenes_get_pov_extension_and_are_searched_in_the_library() {
+        let dir = std::env::temp_dir().join(format!("povrs-scene-lib-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join("in_lib.pov"), "").unwrap();
+        std::fs::write(dir.join("bare"), "").unwrap();
+        let lib = [PathBuf::from("/no/such/dir"), dir.clone()];
+        assert_eq!(locate_scene("in_lib", &lib), Ok(dir.join("in_lib.pov")));
+        assert_eq!(locate_scene("bare", &lib), Ok(dir.join("bare")));
+        let absolute = dir.join("in_lib").display().to_string();
+        assert_eq!(locate_scene(&absolute, &[]), Ok(dir.join("in_lib.pov")));
         assert_eq!(
-            scene_path("/no/such/scene"),
-            Path::new("/no/such/scene.pov")
+            locate_scene("missing", &lib),
+            Err(PathBuf::from("missing.pov"))
         );
-        assert_eq!(scene_path("a.pov"), Path::new("a.pov"));
-        assert_eq!(scene_path("a.inc"), Path::new("a.inc"));
+        assert_eq!(locate_scene("a.inc", &[]), Err(PathBuf::from("a.inc")));
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]

@@ -5,15 +5,21 @@
 use super::options::{FileGamma, Settings};
 use crate::film::Pixel;
 use crate::output::{OutputGamma, PngOptions};
+use crate::queries::Geometry;
 use crate::RenderOptions;
 use lang::ast::Scene;
 use lang::ParseOptions;
 use std::path::PathBuf;
+use std::sync::Arc;
 use std::time::Duration;
 
 /// The most memory an image (film plus encoded samples) may need.
 pub const MAX_IMAGE_BYTES: u64 = 8 << 30;
 
+/// What the parser needs, with the renderer answering its geometry questions
+/// (`min_extent`, `inside`, `trace`).
+// Options the language crate adds later keep their defaults until the CLI sets them.
+#[allow(clippy::needless_update)]
 pub fn parse_options(s: &Settings, library_paths: Vec<PathBuf>) -> ParseOptions {
     ParseOptions {
         library_paths,
@@ -24,6 +30,7 @@ pub fn parse_options(s: &Settings, library_paths: Vec<PathBuf>) -> ParseOptions 
         image_height: s.height,
         initial_version: s.version,
         parse_timeout: s.parse_timeout.map(Duration::from_secs_f64),
+        object_queries: Some(Arc::new(Geometry)),
         ..ParseOptions::default()
     }
 }

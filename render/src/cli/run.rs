@@ -90,11 +90,9 @@ fn find_scene(s: &Settings) -> Result<PathBuf, String> {
         .input
         .as_deref()
         .ok_or("no scene file given (try 'povrs --help')")?;
-    let path = paths::scene_path(raw);
-    if !path.is_file() {
-        return Err(format!("cannot open scene file '{}'", path.display()));
-    }
-    Ok(path)
+    let library = library_paths(s, Path::new(raw), std::env::var_os("POVRAY_INCLUDE"));
+    paths::locate_scene(raw, &library)
+        .map_err(|expected| format!("cannot open scene file '{}'", expected.display()))
 }
 
 /// Everything about the image that can be checked before parsing: its size and where it

@@ -3,15 +3,20 @@
 //! live in `pigment`, finishes in `finish`.
 
 pub(super) mod finish;
+mod maps;
+mod pattern;
+#[cfg(test)]
+mod pattern_tests;
 pub(super) mod pigment;
+mod warp;
 
 use super::tokens::{
-    close, eat_ident, eat_keyword_before_directives, open, peek_keyword, skip_to_close,
+    close, eat_ident, eat_keyword_before_directives, open, peek_keyword, skip_item, NestGuard,
 };
 use super::transform::parse_transform_item;
 use crate::ast::{Interior, Object, Shape, Texture};
 use crate::math::Transform;
-use crate::parser::{PResult, Parser, Value};
+use crate::parser::{PResult, Parser, TokenKind, Value};
 use crate::source::Span;
 
 /// The texture every `texture {}` (and every untextured object) starts from: the
@@ -28,6 +33,9 @@ pub fn transform_textures(layers: &mut [Texture], t: &Transform) {
         if let Some(n) = &mut layer.normal {
             n.transform = n.transform.then(t);
         }
+        if let Some(tp) = &mut layer.pattern {
+            tp.transform = tp.transform.then(t);
+        }
     }
 }
 
@@ -40,6 +48,14 @@ pub fn link_textures(old: &mut Vec<Texture>, mut new: Vec<Texture>) {
 /// `texture { … }` (the keyword consumed): the layers it defines, top first.
 pub fn parse_texture(p: &mut Parser) -> PResult<Vec<Texture>> {
     open(p, "texture")?;
+    let layers = parse_texture_body(p)?;
+    close(p, "texture")?;
+    Ok(layers)
+}
+
+/// The inside of a texture, also the body of a `texture_map` entry.
+pub(super) fn parse_texture_body(p: &mut Parser) -> PResult<Vec<Texture>> {
+    let _nesting = NestGuard::enter(p)?;
     let (mut layers, mut modified) = match eat_ident(p, as_texture)? {
         Some(t) => (t, true),
         None => (vec![default_texture(p)], false),
@@ -48,19 +64,29 @@ pub fn parse_texture(p: &mut Parser) -> PResult<Vec<Texture>> {
     while parse_texture_item(p, &mut layers)? {
         modified = true;
     }
-    if let (false, Some(kw)) = (modified, peek_keyword(p)?) {
-        // A patterned texture (`texture { checker texture{…} texture{…} }`, tiles,
-        // material_map): not modelled yet, so the default texture stands in for it.
+    if modified {
+        return Ok(layers);
+    }
+    if let Some(tp) = pigment::parse_texture_pattern(p)? {
+        layers[0].pattern = Some(Box::new(tp));
+    } else if let Some(kw) = peek_keyword(p)? {
+        // tiles and material_map: not modelled, so the default texture stands in.
         let span = p.next()?.span;
         p.warn(
             format!("Patterned textures ('{kw}') are not supported yet; ignored."),
             span,
         );
-        skip_to_close(p, "texture")?;
-        return Ok(layers);
+        skip_until_close(p)?;
     }
-    close(p, "texture")?;
     Ok(layers)
+}
+
+/// Skips the rest of a texture body, leaving its closing `}` (or `]` in a map) to be read.
+fn skip_until_close(p: &mut Parser) -> PResult<()> {
+    while !matches!(p.peek()?.kind, TokenKind::Punct("}" | "]") | TokenKind::Eof) {
+        skip_item(p, "texture")?;
+    }
+    Ok(())
 }
 
 fn as_texture(v: &Value) -> Option<Vec<Texture>> {

@@ -1,71 +1,32 @@
-//! `pigment { … }` and `normal { … }`: the pattern (solid colour, checker, hexagon, brick,
-//! gradient, or a pattern kept as unsupported), its colour list or `color_map`/`pigment_map`,
-//! and the pattern modifiers (wave shape, turbulence, transforms).
+//! `pigment { … }` and `normal { … }`: the pattern (see `pattern`), its colour list or
+//! blend map (see `maps`), and the generic pattern modifiers: wave shape, frequency and
+//! phase, classic turbulence, `warp {}` blocks kept in order with the transforms between
+//! them, `noise_generator`, and a normal's amount and accuracy.
 
 use super::super::tokens::{
     allow_float, close, comma, eat_ident, open, peek_keyword, skip_block_with_warning, skip_item,
     starts_colour, starts_expression, NestGuard,
 };
 use super::super::transform::parse_transform_item;
+use super::maps;
+use super::pattern::{finish_pavement, parse_pattern_keyword, parse_pattern_option};
+use super::warp::{clamp_octaves, default_turbulence, parse_warp};
 use crate::ast::{
-    Colour, Normal, Pattern, PatternModifiers, Pigment, PigmentEntry, Turbulence, Wave,
+    Colour, Normal, NormalMap, Pattern, PatternModifiers, Pigment, PigmentEntry, Texture,
+    TexturePattern, Turbulence, Warp, Wave,
 };
-use crate::math::{Transform, Vec3};
+use crate::math::Transform;
 use crate::parser::{PResult, Parser, TokenKind, Value};
 use crate::source::Span;
 
-/// Patterns the grammar accepts but the AST does not model: kept as `Pattern::Unsupported`.
-const OTHER_PATTERNS: &[&str] = &[
-    "agate",
-    "aoi",
-    "average",
-    "boxed",
-    "bozo",
-    "bump_map",
-    "bumps",
-    "cells",
-    "crackle",
-    "cubic",
-    "cylindrical",
-    "density_file",
-    "dents",
-    "facets",
-    "function",
-    "granite",
-    "image_map",
-    "image_pattern",
-    "julia",
-    "leopard",
-    "magnet",
-    "mandel",
-    "marble",
-    "object",
-    "onion",
-    "pavement",
-    "pigment_pattern",
-    "planar",
-    "quilted",
-    "radial",
-    "ripples",
-    "slope",
-    "spherical",
-    "spiral1",
-    "spiral2",
-    "spotted",
-    "square",
-    "tiling",
-    "triangular",
-    "uv_mapping",
-    "waves",
-    "wood",
-    "wrinkles",
-];
+pub use super::maps::{parse_colour_map, parse_pigment_map};
 
 /// Which statement a pattern belongs to: they differ in what lists and maps may hold.
 #[derive(Clone, Copy, PartialEq)]
 enum Kind {
     Pigment,
     Normal,
+    Texture,
 }
 
 /// A pattern being parsed; a normal may have no pattern at all.
@@ -73,9 +34,13 @@ struct Work {
     pattern: Option<Pattern>,
     list: Vec<PigmentEntry>,
     map: Vec<(f64, PigmentEntry)>,
+    normal_map: NormalMap,
+    textures: Vec<Vec<Texture>>,
+    texture_map: Vec<(f64, Vec<Texture>)>,
     modifiers: PatternModifiers,
     transform: Transform,
     amount: f64,
+    accuracy: f64,
     /// The solid colour was written in this block (a default or inherited one may still
     /// take a map, as POV-Ray's "no pattern" does).
     solid_here: bool,
@@ -87,9 +52,13 @@ impl Work {
             pattern: Some(pg.pattern),
             list: pg.list,
             map: pg.map,
+            normal_map: NormalMap::None,
+            textures: Vec::new(),
+            texture_map: Vec::new(),
             modifiers: pg.modifiers,
             transform: pg.transform,
             amount: 0.0,
+            accuracy: 0.02,
             solid_here: false,
         }
     }
@@ -103,29 +72,54 @@ impl Work {
         }
     }
     fn from_normal(n: Option<Normal>) -> Work {
-        match n {
-            Some(n) => Work {
-                pattern: Some(n.pattern),
-                list: Vec::new(),
-                map: Vec::new(),
-                modifiers: n.modifiers,
-                transform: n.transform,
-                amount: n.amount,
-                solid_here: false,
-            },
-            None => Work {
-                pattern: None,
-                list: Vec::new(),
-                map: Vec::new(),
-                modifiers: PatternModifiers::default(),
-                transform: Transform::IDENTITY,
-                amount: 0.5,
-                solid_here: false,
-            },
+        let (pattern, n) = match n {
+            Some(n) => (Some(n.pattern.clone()), n),
+            None => (None, Normal::default()),
+        };
+        Work {
+            pattern,
+            list: Vec::new(),
+            map: Vec::new(),
+            normal_map: n.map,
+            textures: Vec::new(),
+            texture_map: Vec::new(),
+            modifiers: n.modifiers,
+            transform: n.transform,
+            amount: n.amount,
+            accuracy: n.accuracy,
+            solid_here: false,
         }
+    }
+    fn into_normal(self) -> Option<Normal> {
+        let pattern = self.pattern?;
+        Some(Normal {
+            pattern,
+            amount: self.amount,
+            modifiers: self.modifiers,
+            transform: self.transform,
+            map: self.normal_map,
+            accuracy: self.accuracy,
+        })
+    }
+    fn into_texture_pattern(self) -> Option<TexturePattern> {
+        Some(TexturePattern {
+            pattern: self.pattern?,
+            list: self.textures,
+            map: self.texture_map,
+            modifiers: self.modifiers,
+            transform: self.transform,
+        })
     }
     fn is_unsupported(&self) -> bool {
         matches!(self.pattern, Some(Pattern::Unsupported { .. }))
+    }
+    /// A warp goes after the transforms written so far (POV-Ray keeps them in one list).
+    fn push_warp(&mut self, warp: Warp) {
+        if !self.transform.is_identity() {
+            let t = std::mem::replace(&mut self.transform, Transform::IDENTITY);
+            self.modifiers.warps.push(Warp::Transform(t));
+        }
+        self.modifiers.warps.push(warp);
     }
 }
 
@@ -138,7 +132,7 @@ pub fn parse_pigment(p: &mut Parser, base: Pigment) -> PResult<Pigment> {
 }
 
 /// The inside of a pigment, also the body of a `pigment_map` entry.
-fn parse_pigment_body(p: &mut Parser, base: Pigment) -> PResult<Pigment> {
+pub(super) fn parse_pigment_body(p: &mut Parser, base: Pigment) -> PResult<Pigment> {
     let _nesting = NestGuard::enter(p)?;
     let start = eat_ident(p, |v| match v {
         Value::Pigment(pg) => Some(pg.clone()),
@@ -152,7 +146,7 @@ fn parse_pigment_body(p: &mut Parser, base: Pigment) -> PResult<Pigment> {
     if untyped && p.last_span() == before {
         p.warn("Pigment type unspecified or not 1st item.", span);
     }
-    while parse_modifier(p, &mut w, Kind::Pigment)? {}
+    parse_modifiers(p, &mut w, Kind::Pigment, span)?;
     Ok(w.into_pigment())
 }
 
@@ -169,29 +163,48 @@ fn is_no_pattern(pg: &Pigment) -> bool {
 /// ever given (no perturbation).
 pub fn parse_normal(p: &mut Parser, base: Option<Normal>) -> PResult<Option<Normal>> {
     open(p, "normal")?;
+    let n = parse_normal_body(p, base)?;
+    close(p, "normal")?;
+    Ok(n)
+}
+
+/// The inside of a normal, also the body of a `normal_map` entry.
+pub(super) fn parse_normal_body(p: &mut Parser, base: Option<Normal>) -> PResult<Option<Normal>> {
+    let _nesting = NestGuard::enter(p)?;
     let start = eat_ident(p, |v| match v {
         Value::Normal(n) => Some(n.clone()),
         _ => None,
     })?;
+    let span = p.peek()?.span;
     let mut w = Work::from_normal(start.or(base));
     parse_pattern_type(p, &mut w, Kind::Normal)?;
     comma(p)?;
     w.amount = allow_float(p, w.amount)?;
-    while parse_modifier(p, &mut w, Kind::Normal)? {}
-    close(p, "normal")?;
-    Ok(w.pattern.map(|pattern| Normal {
-        pattern,
-        amount: w.amount,
-        modifiers: w.modifiers,
-        transform: w.transform,
-    }))
+    parse_modifiers(p, &mut w, Kind::Normal, span)?;
+    Ok(w.into_normal())
+}
+
+/// The pattern of a patterned texture (`texture { checker texture{…} texture{…} }`,
+/// `texture { bozo texture_map {…} }`) when a pattern keyword is next; `None` otherwise.
+pub(super) fn parse_texture_pattern(p: &mut Parser) -> PResult<Option<TexturePattern>> {
+    let span = p.peek()?.span;
+    let mut w = Work::from_normal(None);
+    parse_pattern_type(p, &mut w, Kind::Texture)?;
+    if w.pattern.is_none() {
+        return Ok(None);
+    }
+    parse_modifiers(p, &mut w, Kind::Texture, span)?;
+    if w.textures.is_empty() && w.texture_map.is_empty() && !w.is_unsupported() {
+        return Err(p.error("Patterned texture must have texture_map.", span));
+    }
+    Ok(w.into_texture_pattern())
 }
 
 /// The pattern keyword or colour, which must come first.
 fn parse_pattern_type(p: &mut Parser, w: &mut Work, kind: Kind) -> PResult<()> {
     let span = p.peek()?.span;
     if starts_colour(p)? {
-        if kind == Kind::Normal {
+        if kind != Kind::Pigment {
             return Err(p.error(
                 "Keyword 'color' can only be used in a pigment or density statement.",
                 span,
@@ -205,47 +218,38 @@ fn parse_pattern_type(p: &mut Parser, w: &mut Work, kind: Kind) -> PResult<()> {
     let Some(kw) = peek_keyword(p)? else {
         return Ok(());
     };
-    let (pattern, defaults): (Pattern, &[Colour]) = match kw {
-        "checker" => (Pattern::Checker, &[BLUE, GREEN]),
-        "hexagon" => (Pattern::Hexagon, &[BLUE, GREEN, RED]),
-        "brick" => (brick_or_default(&w.pattern), &[MORTAR, BRICK]),
-        "gradient" => {
-            p.next()?;
-            w.pattern = Some(Pattern::Gradient(p.parse_vector()?.normalize()));
-            return Ok(());
-        }
-        _ if OTHER_PATTERNS.contains(&kw) => {
-            // The renderer warns where it is used (see `ast::Pattern::Unsupported`).
-            p.next()?;
-            w.pattern = Some(Pattern::Unsupported {
-                keyword: kw.to_string(),
-                span: Some(span),
-            });
-            return Ok(());
-        }
-        _ => return Ok(()),
+    let Some(start) = parse_pattern_keyword(p, kw, &w.pattern, kind == Kind::Normal)? else {
+        return Ok(());
     };
-    p.next()?;
-    w.pattern = Some(pattern);
-    w.list = parse_blend_list(p, defaults, kind)?;
+    w.pattern = Some(start.pattern);
+    if start.no_frequency {
+        w.modifiers.frequency = 0.0;
+    }
+    if let Some(wave) = start.wave {
+        w.modifiers.wave = wave;
+    }
+    if start.needs_turbulence {
+        turbulence(&mut w.modifiers);
+    }
+    match (start.list, kind) {
+        (Some(defaults), Kind::Texture) => w.textures = parse_texture_list(p, defaults.len())?,
+        (Some(defaults), _) => w.list = parse_blend_list(p, defaults, kind)?,
+        (None, _) => {}
+    }
     Ok(())
 }
 
-const BLUE: Colour = Colour::rgb(0.0, 0.0, 1.0);
-const GREEN: Colour = Colour::rgb(0.0, 1.0, 0.0);
-const RED: Colour = Colour::rgb(1.0, 0.0, 0.0);
-const MORTAR: Colour = Colour::rgb(0.5, 0.5, 0.5);
-const BRICK: Colour = Colour::rgb(0.6, 0.15, 0.15);
-
-/// `brick` keeps the size and mortar of a brick it modifies.
-fn brick_or_default(current: &Option<Pattern>) -> Pattern {
-    match current {
-        Some(b @ Pattern::Brick { .. }) => b.clone(),
-        _ => Pattern::Brick {
-            size: Vec3::new(8.0, 3.0, 4.5),
-            mortar: 0.5,
-        },
+/// `checker texture {…} texture {…}` etc.; missing entries are the default texture.
+fn parse_texture_list(p: &mut Parser, count: usize) -> PResult<Vec<Vec<Texture>>> {
+    let mut list = Vec::new();
+    while list.len() < count && p.eat_keyword("texture")? {
+        list.push(super::parse_texture(p)?);
+        comma(p)?;
     }
+    while list.len() < count {
+        list.push(vec![super::default_texture(p)]);
+    }
+    Ok(list)
 }
 
 /// `checker A, B` etc.: colours or `pigment {…}` items, missing ones from `defaults`.
@@ -280,6 +284,15 @@ fn parse_blend_list(p: &mut Parser, defaults: &[Colour], kind: Kind) -> PResult<
     Ok(list)
 }
 
+/// All modifiers up to the closing brace, then POV-Ray's end-of-pattern checks.
+fn parse_modifiers(p: &mut Parser, w: &mut Work, kind: Kind, span: Span) -> PResult<()> {
+    while parse_modifier(p, w, kind)? {}
+    if let Some(Pattern::Pavement(pv)) = &mut w.pattern {
+        finish_pavement(p, pv, span)?;
+    }
+    Ok(())
+}
+
 /// One pattern modifier; `false` at anything else. Inside an unsupported pattern unknown
 /// items are that pattern's own parameters and are skipped.
 fn parse_modifier(p: &mut Parser, w: &mut Work, kind: Kind) -> PResult<bool> {
@@ -300,9 +313,30 @@ fn parse_modifier(p: &mut Parser, w: &mut Work, kind: Kind) -> PResult<bool> {
     if parse_wave_or_turbulence(p, w, kw)? || parse_map(p, w, kind, kw, tok.span)? {
         return Ok(true);
     }
-    let span = tok.span;
+    let typed = !w.is_unsupported();
+    if let Some(pattern) = w.pattern.as_mut().filter(|_| typed) {
+        if parse_pattern_option(p, pattern, kw)? {
+            return Ok(true);
+        }
+    }
+    parse_other_modifier(p, w, kind, kw, tok.span)
+}
+
+/// Modifiers that are neither wave, turbulence, map nor a pattern's own option.
+fn parse_other_modifier(
+    p: &mut Parser,
+    w: &mut Work,
+    kind: Kind,
+    kw: &str,
+    span: Span,
+) -> PResult<bool> {
     match kw {
-        "normal_map" | "texture_map" | "slope_map" | "density_map" | "warp" => {
+        "warp" => {
+            p.next()?;
+            let warp = parse_warp(p)?;
+            w.push_warp(warp);
+        }
+        "density_map" => {
             p.next()?;
             skip_block_with_warning(p, kw, span)?;
         }
@@ -310,21 +344,24 @@ fn parse_modifier(p: &mut Parser, w: &mut Work, kind: Kind) -> PResult<bool> {
             p.next()?;
             p.parse_colour()?;
         }
-        "brick_size" | "mortar" => {
-            p.next()?;
-            parse_brick_item(p, w, kw)?;
-        }
         "bump_size" if kind == Kind::Normal => {
             p.next()?;
             w.amount = p.parse_float()?;
         }
-        "accuracy" | "noise_generator" => {
+        "accuracy" => {
             p.next()?;
-            p.parse_float()?;
-            p.warn(
-                format!("'{kw}' in a pattern is not supported yet; ignored."),
-                span,
-            );
+            if kind != Kind::Normal {
+                return Err(p.error("accuracy can only be used with normal patterns.", span));
+            }
+            w.accuracy = p.parse_float()?;
+        }
+        "noise_generator" => {
+            p.next()?;
+            let g = p.parse_float()? as i64;
+            if !(0..=3).contains(&g) {
+                return Err(p.error("Value for noise_generator must be 0, 1, 2, or 3.", span));
+            }
+            w.modifiers.noise_generator = g as u32;
         }
         "no_bump_scale" => {
             p.next()?;
@@ -335,57 +372,62 @@ fn parse_modifier(p: &mut Parser, w: &mut Work, kind: Kind) -> PResult<bool> {
     Ok(true)
 }
 
-/// `color_map {…}` or `pigment_map {…}`, with POV-Ray's checks of where they may go.
+/// `color_map`, `pigment_map`, `normal_map`, `slope_map` or `texture_map`, with
+/// POV-Ray's checks of where they may go.
 fn parse_map(p: &mut Parser, w: &mut Work, kind: Kind, kw: &str, span: Span) -> PResult<bool> {
-    if !matches!(kw, "color_map" | "colour_map" | "pigment_map") {
-        return Ok(false);
-    }
-    if kind == Kind::Normal {
-        let msg = format!("Keyword '{kw}' can only be used in a pigment statement.");
+    let (for_kind, place) = match kw {
+        "color_map" | "colour_map" | "pigment_map" => (Kind::Pigment, "pigment"),
+        "normal_map" | "slope_map" => (Kind::Normal, "normal"),
+        "texture_map" => (Kind::Texture, "texture"),
+        _ => return Ok(false),
+    };
+    if for_kind != kind {
+        let msg = format!("Keyword '{kw}' can only be used in a {place} statement.");
         return Err(p.error(msg, span));
     }
-    if takes_no_map(w, kw) {
-        let msg = if kw == "pigment_map" {
-            "Keyword 'pigment_map' cannot be used with this pigment type."
-        } else {
-            "Cannot use color_map with this pattern type."
-        };
+    if let Some(msg) = map_refused(w, kw) {
         return Err(p.error(msg, span));
     }
     p.next()?;
-    w.map = if kw == "pigment_map" {
-        parse_pigment_map(p)?
-    } else {
-        parse_colour_map(p)?
-    };
+    match kw {
+        "pigment_map" => w.map = maps::parse_pigment_map(p)?,
+        "normal_map" => w.normal_map = NormalMap::Normals(maps::parse_normal_map(p)?),
+        "slope_map" => w.normal_map = NormalMap::Slopes(maps::parse_slope_map(p)?),
+        "texture_map" => w.texture_map = maps::parse_texture_map(p)?,
+        _ => w.map = maps::parse_colour_map(p)?,
+    }
     Ok(true)
 }
 
-/// Patterns that pick from a list (or a solid colour) cannot take a map; `average` takes
-/// a `pigment_map` but no `color_map`.
-fn takes_no_map(w: &Work, map: &str) -> bool {
-    const LISTED: &[&str] = &["square", "triangular", "cubic", "object", "image_map"];
-    match &w.pattern {
-        Some(Pattern::Checker | Pattern::Hexagon | Pattern::Brick { .. }) => true,
+/// POV-Ray's message when the pattern cannot take map `kw`: patterns that pick from a
+/// list (or a solid colour) take none; `average` takes a `pigment_map` or `normal_map`
+/// only; facets takes no `normal_map`.
+fn map_refused(w: &Work, kw: &str) -> Option<&'static str> {
+    const LISTED: &[&str] = &["object", "image_map", "bump_map"];
+    let listed = match &w.pattern {
+        Some(
+            Pattern::Checker
+            | Pattern::Hexagon
+            | Pattern::Brick { .. }
+            | Pattern::Square
+            | Pattern::Triangular
+            | Pattern::Cubic,
+        ) => true,
         Some(Pattern::Solid(_)) => w.solid_here,
+        Some(Pattern::Facets { .. }) => kw == "normal_map",
         Some(Pattern::Unsupported { keyword, .. }) => {
-            LISTED.contains(&keyword.as_str()) || (keyword == "average" && map != "pigment_map")
+            LISTED.contains(&keyword.as_str())
+                || (keyword == "average" && matches!(kw, "color_map" | "colour_map" | "slope_map"))
         }
         _ => false,
-    }
-}
-
-fn parse_brick_item(p: &mut Parser, w: &mut Work, kw: &str) -> PResult<()> {
-    let (v, f) = if kw == "brick_size" {
-        (Some(p.parse_vector()?), None)
-    } else {
-        (None, Some(p.parse_float()?))
     };
-    if let Some(Pattern::Brick { size, mortar }) = &mut w.pattern {
-        *size = v.unwrap_or(*size);
-        *mortar = f.unwrap_or(*mortar);
-    }
-    Ok(())
+    listed.then_some(match kw {
+        "pigment_map" => "Keyword 'pigment_map' cannot be used with this pigment type.",
+        "normal_map" => "Keyword 'normal_map' cannot be used with this normal type.",
+        "texture_map" => "Keyword 'texture_map' cannot be used with this pattern type.",
+        "slope_map" => "Keyword 'slope_map' cannot be used with this normal type.",
+        _ => "Cannot use color_map with this pattern type.",
+    })
 }
 
 /// Wave shape, frequency, phase and classic turbulence.
@@ -399,7 +441,11 @@ fn parse_wave_or_turbulence(p: &mut Parser, w: &mut Work, kw: &str) -> PResult<b
         "cubic_wave" => Wave::Cubic,
         "poly_wave" => {
             p.next()?;
-            m.wave = Wave::Poly(allow_float(p, 1.0)?);
+            let current = match m.wave {
+                Wave::Poly(e) => e,
+                _ => 1.0,
+            };
+            m.wave = Wave::Poly(allow_float(p, current)?);
             return Ok(true);
         }
         "frequency" | "phase" | "turbulence" | "octaves" | "omega" | "lambda" => {
@@ -424,78 +470,14 @@ fn parse_numeric_modifier(p: &mut Parser, m: &mut PatternModifiers, kw: &str) ->
     match kw {
         "frequency" => m.frequency = v,
         "phase" => m.phase = v,
-        "octaves" => turbulence(m).octaves = v.clamp(1.0, 10.0) as u32,
+        "octaves" => turbulence(m).octaves = clamp_octaves(v),
         "omega" => turbulence(m).omega = v,
         _ => turbulence(m).lambda = v,
     }
     Ok(())
 }
 
-/// POV-Ray's `Check_Turb`: the turbulence warp, created with its defaults when missing.
+/// POV-Ray's `Check_Turb`: the classic turbulence, created with its defaults when missing.
 fn turbulence(m: &mut PatternModifiers) -> &mut Turbulence {
-    m.turbulence.get_or_insert(Turbulence {
-        amount: Vec3::ZERO,
-        octaves: 6,
-        omega: 0.5,
-        lambda: 2.0,
-    })
-}
-
-/// `color_map { [Ident] [v colour] … }` (keyword consumed).
-pub fn parse_colour_map(p: &mut Parser) -> PResult<Vec<(f64, PigmentEntry)>> {
-    open(p, "color_map")?;
-    if let Some(map) = eat_ident(p, |v| match v {
-        Value::ColourMap(m) => Some(m.clone()),
-        _ => None,
-    })? {
-        close(p, "color_map")?;
-        return Ok(map);
-    }
-    let mut map = Vec::new();
-    while p.eat_punct("[")? {
-        let v = p.parse_float()?;
-        comma(p)?;
-        if starts_colour(p)? || !starts_expression(p)? {
-            map.push((v, PigmentEntry::Colour(p.parse_colour()?)));
-        } else {
-            parse_old_colour_entry(p, &mut map, v)?;
-        }
-        p.expect_punct("]")?;
-    }
-    if map.is_empty() {
-        let span = p.peek()?.span;
-        return Err(p.error("Must have at least one color in color map.", span));
-    }
-    close(p, "color_map")?;
-    Ok(map)
-}
-
-/// The old two-colour entry `[v1 v2 colour c1 colour c2]`.
-fn parse_old_colour_entry(
-    p: &mut Parser,
-    map: &mut Vec<(f64, PigmentEntry)>,
-    v1: f64,
-) -> PResult<()> {
-    let v2 = p.parse_float()?;
-    let c1 = p.parse_colour()?;
-    let c2 = p.parse_colour()?;
-    map.push((v1, PigmentEntry::Colour(c1)));
-    map.push((v2, PigmentEntry::Colour(c2)));
-    Ok(())
-}
-
-/// `pigment_map { [v PIGMENT_BODY] … }` (keyword consumed).
-fn parse_pigment_map(p: &mut Parser) -> PResult<Vec<(f64, PigmentEntry)>> {
-    open(p, "pigment_map")?;
-    let mut map = Vec::new();
-    while p.eat_punct("[")? {
-        // `average` maps may leave out the weight (1 by default).
-        let v = allow_float(p, 1.0)?;
-        comma(p)?;
-        let pg = parse_pigment_body(p, super::default_texture(p).pigment)?;
-        map.push((v, PigmentEntry::Pigment(Box::new(pg))));
-        p.expect_punct("]")?;
-    }
-    close(p, "pigment_map")?;
-    Ok(map)
+    m.turbulence.get_or_insert_with(default_turbulence)
 }

@@ -1,1 +1,1 @@
-#declare F = function(x, y) { x * + y }
+#declare F = function(x, y) { x * (y + }

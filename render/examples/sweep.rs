@@ -1,16 +1,19 @@
 //! Parses many scenes and lists those that fail, with their first error.
 //!
-//! `cargo run -p povrs-lang --release --example sweep -- ROOT [LIST] [INCLUDE_DIR]`
+//! `cargo run -p povrs-render --release --example sweep -- ROOT [LIST] [INCLUDE_DIR]`
 //!
 //! ROOT is a folder of scenes — use a scratch copy (e.g. of /usr/share/doc/povray/examples),
 //! since scenes may `#write` files next to themselves. LIST is a census `scenes.tsv` (path
 //! and status columns; only `ok` rows are parsed); without it every `.pov` under ROOT is.
 //! Each scene is parsed from its own folder with that folder and INCLUDE_DIR (default
-//! /usr/share/povray-3.7/include) as library paths, at 160x120, clock 0, like the census.
+//! /usr/share/povray-3.7/include) as library paths, at 160x120, clock 0, like the census,
+//! with the renderer answering `trace`, `inside` and the extents as `povrs` does.
 
 use lang::diag::{render_diagnostics, Severity, Style};
 use lang::{parse_file, ParseOptions};
+use render::queries::Geometry;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 fn scenes_from_list(root: &Path, list: &Path) -> Vec<PathBuf> {
@@ -49,6 +52,7 @@ fn first_error(scene: &Path, include_dir: &Path) -> Option<String> {
         image_width: 160,
         image_height: 120,
         parse_timeout: Some(Duration::from_secs(60)),
+        object_queries: Some(Arc::new(Geometry)),
         ..Default::default()
     };
     let name = scene.file_name().expect("a scene has a name");
@@ -63,7 +67,10 @@ fn first_error(scene: &Path, include_dir: &Path) -> Option<String> {
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let Some(root) = args.first().map(|a| std::fs::canonicalize(a).expect("no such ROOT")) else {
+    let Some(root) = args
+        .first()
+        .map(|a| std::fs::canonicalize(a).expect("no such ROOT"))
+    else {
         eprintln!("usage: sweep ROOT [LIST] [INCLUDE_DIR]");
         std::process::exit(2);
     };

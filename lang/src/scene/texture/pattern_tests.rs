@@ -1,0 +1,237 @@
+//! Tests of the pattern grammar: pattern keywords and options, warps in order, maps.
+
+use crate::ast::{
+    Crackle, Fractal, FractalKind, MappingWarp, Normal, NormalMap, Pattern, Pavement, Pigment,
+    Warp, Wave,
+};
+use crate::math::Vec3;
+
+fn pigment(body: &str) -> Pigment {
+    let src = format!("sphere {{ 0, 1 pigment {{ {body} }} }}");
+    super::super::test_scene(&src).objects[0].texture[0]
+        .pigment
+        .clone()
+}
+
+fn normal(body: &str) -> Normal {
+    let src = format!("sphere {{ 0, 1 normal {{ {body} }} }}");
+    let s = super::super::test_scene(&src);
+    s.objects[0].texture[0].normal.clone().expect("a normal")
+}
+
+/// The first error message of a scene that must fail.
+fn error(src: &str) -> String {
+    let out = crate::parse_str("t.pov", src, &Default::default());
+    assert!(out.scene.is_none(), "{src} parsed");
+    out.diagnostics
+        .last()
+        .expect("a diagnostic")
+        .message
+        .clone()
+}
+
+#[test]
+fn simple_patterns_are_typed() {
+    for (kw, want) in [
+        ("bozo", Pattern::Bozo),
+        ("granite", Pattern::Granite),
+        ("leopard", Pattern::Leopard),
+        ("onion", Pattern::Onion),
+        ("wrinkles", Pattern::Wrinkles),
+    ] {
+        let got = pigment(kw).pattern;
+        assert_eq!(format!("{got:?}"), format!("{want:?}"));
+    }
+}
+
+#[test]
+fn pattern_defaults_follow_povray() {
+    let pg = pigment("marble");
+    assert_eq!(pg.modifiers.wave, Wave::Triangle);
+    let pg = pigment("spiral2 5");
+    assert!(matches!(pg.pattern, Pattern::Spiral2 { arms: 5 }));
+    assert_eq!(pg.modifiers.wave, Wave::Triangle);
+    let pg = pigment("agate");
+    assert!(matches!(pg.pattern, Pattern::Agate { turb_scale } if turb_scale == 1.0));
+    assert_eq!(
+        pg.modifiers.turbulence.expect("agate's turbulence").octaves,
+        6
+    );
+    let pg = pigment("quilted control0 0.3");
+    assert!(matches!(pg.pattern, Pattern::Quilted { control0, control1 }
+        if control0 == 0.3 && control1 == 1.0));
+    assert_eq!(pg.modifiers.frequency, 0.0);
+    assert_eq!(pigment("square").list.len(), 4);
+    assert_eq!(pigment("cubic").list.len(), 6);
+}
+
+#[test]
+fn crackle_and_fractal_options() {
+    let pg = pigment("crackle form <1, 0, 0> metric 1 offset 0.5 solid");
+    let want = Crackle {
+        form: Vec3::X,
+        metric: 1.0,
+        offset: 0.5,
+        solid: true,
+    };
+    assert!(matches!(pg.pattern, Pattern::Crackle(c) if c == want));
+    let pg = pigment("julia <0.35, 0.28>, 40 exponent 3 exterior 2, 0.5 interior 1, 2");
+    let want = Fractal {
+        kind: FractalKind::Julia { c: [0.35, 0.28] },
+        iterations: 40,
+        exponent: 3,
+        exterior: (2, 0.5),
+        interior: (1, 2.0),
+    };
+    assert!(matches!(pg.pattern, Pattern::Fractal(f) if f == want));
+    let pg = pigment("magnet 2 mandel 20");
+    let magnet = FractalKind::Magnet {
+        formula: 2,
+        julia: None,
+    };
+    assert!(matches!(pg.pattern, Pattern::Fractal(f) if f.kind == magnet && f.iterations == 20));
+}
+
+#[test]
+fn pavement_is_checked_and_reduced() {
+    let pg = pigment("pavement number_of_sides 4 number_of_tiles 3 pattern 2 form 5 exterior 4");
+    let want = Pavement {
+        sides: 4,
+        tiles: 3,
+        pattern: 2,
+        exterior: 1,
+        interior: 0,
+        form: 1,
+    };
+    assert!(matches!(pg.pattern, Pattern::Pavement(p) if p == want));
+    let msg = error("sphere { 0, 1 pigment { pavement number_of_sides 5 } }");
+    assert_eq!(msg, "number_of_sides of pavement must be 3, 4 or 6.");
+    let msg = error("sphere { 0, 1 pigment { pavement number_of_tiles 2 pattern 2 } }");
+    assert!(
+        msg.starts_with("pattern value for pavement is out of range"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn options_with_the_wrong_pattern_are_errors() {
+    let msg = error("sphere { 0, 1 pigment { bozo solid } }");
+    assert_eq!(
+        msg,
+        "Keyword 'solid' can only be used in a crackle statement."
+    );
+    let msg = error("sphere { 0, 1 pigment { granite mortar 0.2 } }");
+    assert_eq!(msg, "Keyword 'mortar' cannot be used with non-brick.");
+    let msg = error("sphere { 0, 1 pigment { facets } }");
+    assert_eq!(
+        msg,
+        "Keyword 'facets' can only be used in a normal statement."
+    );
+    let msg = error("sphere { 0, 1 pigment { bozo noise_generator 4 } }");
+    assert_eq!(msg, "Value for noise_generator must be 0, 1, 2, or 3.");
+    let msg = error("sphere { 0, 1 pigment { tiling 28 } }");
+    assert_eq!(msg, "Tiling number must be between 1 and 27.");
+}
+
+#[test]
+fn warps_keep_their_order_with_transforms_between() {
+    let pg = pigment(
+        "bozo turbulence 0.5 scale 2 warp { repeat x*3 flip y } rotate 90*y \
+         warp { turbulence <1, 0, 0> octaves 3 } warp { cylindrical } translate z",
+    );
+    let w = &pg.modifiers.warps;
+    assert_eq!(w.len(), 5, "{w:?}");
+    assert!(matches!(&w[0], Warp::Transform(t) if t.point(Vec3::X) == Vec3::new(2.0, 0.0, 0.0)));
+    assert!(matches!(&w[1], Warp::Repeat { axis: 0, width, flip, .. }
+        if *width == 3.0 && *flip == Vec3::new(1.0, -1.0, 1.0)));
+    assert!(matches!(&w[2], Warp::Transform(_)));
+    assert!(matches!(&w[3], Warp::Turbulence(t) if t.octaves == 3 && t.amount == Vec3::X));
+    assert!(matches!(
+        &w[4],
+        Warp::Mapping {
+            kind: MappingWarp::Cylindrical,
+            ..
+        }
+    ));
+    // The transforms after the last warp stay in the pigment's own transform.
+    assert_eq!(pg.transform.point(Vec3::ZERO), Vec3::Z);
+    // Classic turbulence is kept apart: POV-Ray applies it innermost.
+    assert_eq!(
+        pg.modifiers.turbulence.expect("classic").amount,
+        Vec3::splat(0.5)
+    );
+}
+
+#[test]
+fn black_hole_repeat_keeps_the_hole_in_its_cell() {
+    let pg = pigment("bozo warp { black_hole <0, 0, 0>, 0.5 repeat <0.2, 0, 0> }");
+    let Warp::BlackHole(bh) = &pg.modifiers.warps[0] else {
+        panic!("not a black hole");
+    };
+    assert_eq!(bh.center.x, 0.5);
+    assert_eq!(bh.repeat.expect("repeat").x, 1.0);
+}
+
+#[test]
+fn normal_maps_and_normal_options() {
+    let n = normal("bumps 0.4 noise_generator 3 accuracy 0.01");
+    assert!(matches!(n.pattern, Pattern::Bumps));
+    assert_eq!(
+        (n.amount, n.modifiers.noise_generator, n.accuracy),
+        (0.4, 3, 0.01)
+    );
+    let n = normal("gradient x normal_map { [0 bumps 0.5] [1 dents 0.2 scale 2] }");
+    let NormalMap::Normals(map) = &n.map else {
+        panic!("no normal map");
+    };
+    assert!(matches!(map[1].1.pattern, Pattern::Dents) && map[1].1.amount == 0.2);
+    let n = normal("facets size 0.3 coords 1");
+    assert!(matches!(n.pattern, Pattern::Facets { size, coords, .. }
+        if size == 0.3 && coords == 1.0));
+    let n = normal("wood slope_map { [0 <0, 1>] [1 <1, 0>] }");
+    assert!(matches!(&n.map, NormalMap::Slopes(s) if s[1] == (1.0, [1.0, 0.0])));
+    let msg = error("sphere { 0, 1 pigment { bozo slope_map { [0 <0, 1>] } } }");
+    assert_eq!(
+        msg,
+        "Keyword 'slope_map' can only be used in a normal statement."
+    );
+}
+
+#[test]
+fn declared_pigment_maps_can_be_reused() {
+    let src = "#declare M = pigment_map { [0 rgb 1] [1 bozo] }\n\
+               sphere { 0, 1 pigment { spotted pigment_map { M } } }";
+    let s = super::super::test_scene(src);
+    assert_eq!(s.objects[0].texture[0].pigment.map.len(), 2);
+}
+
+#[test]
+fn patterned_textures_keep_their_pattern_and_entries() {
+    let src = "#declare T = texture { pigment { rgb x } }\n\
+               sphere { 0, 1 texture { bozo turbulence 0.3 \
+                 texture_map { [0 T] [1 pigment { rgb y } finish { phong 1 }] } scale 2 } }";
+    let s = super::super::test_scene(src);
+    let tp = s.objects[0].texture[0]
+        .pattern
+        .as_ref()
+        .expect("a patterned texture");
+    assert!(matches!(tp.pattern, Pattern::Bozo));
+    assert_eq!(tp.map.len(), 2);
+    assert_eq!(tp.map[1].1[0].finish.phong, 1.0);
+    assert!(tp.modifiers.turbulence.is_some());
+    assert_eq!(tp.transform.point(Vec3::X), Vec3::new(2.0, 0.0, 0.0));
+    let s = super::super::test_scene(
+        "sphere { 0, 1 texture { checker texture { T0 } } }"
+            .replace("T0", "pigment { rgb z }")
+            .as_str(),
+    );
+    let tp = s.objects[0].texture[0].pattern.as_ref().expect("checker");
+    assert_eq!(tp.list.len(), 2, "the missing entry is the default texture");
+    let msg = error("sphere { 0, 1 texture { bozo } }");
+    assert_eq!(msg, "Patterned texture must have texture_map.");
+    let msg = error("sphere { 0, 1 pigment { bozo texture_map { [0 pigment { rgb 1 }] } } }");
+    assert_eq!(
+        msg,
+        "Keyword 'texture_map' can only be used in a texture statement."
+    );
+}

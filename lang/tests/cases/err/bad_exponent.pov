@@ -1,1 +1,0 @@
-#declare Big = 1e+;

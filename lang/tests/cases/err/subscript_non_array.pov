@@ -1,0 +1,2 @@
+#declare Plain = 1;
+#declare Plain[0] = 2;

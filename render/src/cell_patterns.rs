@@ -1,0 +1,212 @@
+//! POV-Ray 3.7's random-cell patterns (pattern.cpp): `cells` and `crackle`. Both give
+//! each unit cube of space a repeatable random value or feature point, found by hashing
+//! the cube through the noise permutation into a fixed table of 32768 random numbers
+//! (POV-Ray's `PatternRands`: a Mersenne Twister with its default seed, scaled to [0, 1)).
+
+use crate::math::Vec3;
+use crate::noise::noise;
+use lang::ast::Crackle;
+use std::sync::OnceLock;
+
+const RANDS: usize = 32768;
+const EPSILON: f64 = 1e-10;
+
+/// The shared table of random numbers.
+fn rands() -> &'static [f64] {
+    static TABLE: OnceLock<Vec<f64>> = OnceLock::new();
+    TABLE.get_or_init(|| {
+        let mut mt = Mt19937::new(5489);
+        (0..RANDS)
+            .map(|_| mt.next() as f64 / 4294967296.0)
+            .collect()
+    })
+}
+
+fn rand(i: usize) -> f64 {
+    rands()[i % RANDS]
+}
+
+/// The 32-bit Mersenne Twister (MT19937).
+struct Mt19937 {
+    state: [u32; 624],
+    index: usize,
+}
+
+impl Mt19937 {
+    fn new(seed: u32) -> Mt19937 {
+        let mut state = [0u32; 624];
+        state[0] = seed;
+        for i in 1..624 {
+            let prev = state[i - 1];
+            state[i] = 1812433253u32
+                .wrapping_mul(prev ^ (prev >> 30))
+                .wrapping_add(i as u32);
+        }
+        Mt19937 { state, index: 624 }
+    }
+
+    fn twist(&mut self) {
+        for i in 0..624 {
+            let y = (self.state[i] & 0x8000_0000) | (self.state[(i + 1) % 624] & 0x7fff_ffff);
+            let mut v = self.state[(i + 397) % 624] ^ (y >> 1);
+            if y & 1 == 1 {
+                v ^= 0x9908_b0df;
+            }
+            self.state[i] = v;
+        }
+        self.index = 0;
+    }
+
+    fn next(&mut self) -> u32 {
+        if self.index >= 624 {
+            self.twist();
+        }
+        let mut y = self.state[self.index];
+        self.index += 1;
+        y ^= y >> 11;
+        y ^= (y << 7) & 0x9d2c_5680;
+        y ^= (y << 15) & 0xefc6_0000;
+        y ^ (y >> 18)
+    }
+}
+
+/// POV-Ray's `Hash3d`: a cube's coordinates (low 12 bits each) through the permutation.
+fn hash3d(x: i32, y: i32, z: i32) -> usize {
+    let h = crate::jitter::hash_table();
+    let a = h[(x & 0xFFF) as usize] as usize;
+    let b = h[a ^ (y & 0xFFF) as usize] as usize;
+    h[b ^ (z & 0xFFF) as usize] as usize
+}
+
+/// `cells`: one random value per unit cube (cubes are offset by 1e-10, as POV-Ray does).
+pub fn cells(p: Vec3) -> f64 {
+    let cell = |v: f64| (v + EPSILON).floor() as i32;
+    rand(hash3d(cell(p.x), cell(p.y), cell(p.z))).min(1.0)
+}
+
+/// The feature point of unit cube (x, y, z).
+fn feature_point(x: i32, y: i32, z: i32) -> Vec3 {
+    let seed = hash3d(x, y, z);
+    Vec3::new(
+        x as f64 + rand(seed),
+        y as f64 + rand(seed + 1),
+        z as f64 + rand(seed + 2),
+    )
+}
+
+/// The 81 neighbour cubes crackle searches: offsets of at most 2 on each axis with at
+/// most one axis at 2, in POV-Ray's order (x, then y, then z, from −2 up).
+fn neighbours() -> &'static [[i32; 3]] {
+    static TABLE: OnceLock<Vec<[i32; 3]>> = OnceLock::new();
+    TABLE.get_or_init(|| {
+        let r = -2..=2;
+        let mut t = Vec::with_capacity(81);
+        for x in r.clone() {
+            for y in r.clone() {
+                for z in r.clone() {
+                    let twos = [x, y, z].iter().filter(|c: &&i32| c.abs() == 2).count();
+                    if twos <= 1 {
+                        t.push([x, y, z]);
+                    }
+                }
+            }
+        }
+        t
+    })
+}
+
+/// A crackle distance raised to the metric (squared for 2, plain for 1).
+fn metric_sum(d: Vec3, metric: f64) -> f64 {
+    if metric == 2.0 {
+        d.dot(d)
+    } else if metric == 1.0 {
+        d.x.abs() + d.y.abs() + d.z.abs()
+    } else {
+        d.x.abs().powf(metric) + d.y.abs().powf(metric) + d.z.abs().powf(metric)
+    }
+}
+
+/// Undoes `metric_sum`'s power.
+fn metric_root(v: f64, metric: f64) -> f64 {
+    if metric == 2.0 {
+        v.sqrt()
+    } else if metric == 1.0 {
+        v
+    } else {
+        v.powf(1.0 / metric)
+    }
+}
+
+/// The three smallest metric sums to the feature points around `p`, and which point is
+/// the nearest (ties keep the first found, as in POV-Ray).
+fn nearest_three(p: Vec3, metric: f64) -> ([f64; 3], Vec3) {
+    let cube = |v: f64| (v - EPSILON).floor() as i32;
+    let (fx, fy, fz) = (cube(p.x), cube(p.y), cube(p.z));
+    let points = neighbours()
+        .iter()
+        .map(|o| feature_point(fx + o[0], fy + o[1], fz + o[2]));
+    let mut best = [f64::INFINITY; 3];
+    let mut nearest = Vec3::ZERO;
+    for q in points {
+        let s = metric_sum(q - p, metric);
+        if s < best[0] {
+            best = [s, best[0], best[1]];
+            nearest = q;
+        } else if s < best[1] {
+            best = [best[0], s, best[1]];
+        } else if s < best[2] {
+            best[2] = s;
+        }
+    }
+    (best, nearest)
+}
+
+/// `crackle`: a Voronoi pattern over the random feature points. The value is
+/// `form · (d1, d2, d3)` for the three nearest distances (with `offset` added), or with
+/// `solid` the noise at the nearest feature point, clamped to [0, 1].
+pub fn crackle(p: Vec3, c: &Crackle, generator: u32) -> f64 {
+    let (mut sums, nearest) = nearest_three(p, c.metric);
+    if c.offset != 0.0 {
+        let extra = if c.metric == 2.0 {
+            c.offset * c.offset
+        } else if c.metric == 1.0 {
+            c.offset
+        } else {
+            c.offset.powf(c.metric)
+        };
+        sums = sums.map(|s| s + extra);
+    }
+    let v = if c.solid {
+        noise(nearest, generator)
+    } else {
+        let d = sums.map(|s| metric_root(s, c.metric));
+        c.form.x * d[0] + c.form.y * d[1] + c.form.z * d[2]
+    };
+    v.clamp(0.0, 1.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mersenne_twister_matches_the_reference_output() {
+        // The 10000th output of MT19937 seeded 5489 is 4123659995 (C++ [rand.predef]).
+        let mut mt = Mt19937::new(5489);
+        let last = (0..10000).map(|_| mt.next()).last();
+        assert_eq!(last, Some(4123659995));
+    }
+
+    #[test]
+    fn crackle_searches_81_cubes() {
+        assert_eq!(neighbours().len(), 81);
+        assert_eq!(neighbours()[0], [-2, -1, -1]);
+    }
+
+    #[test]
+    fn cells_are_constant_inside_a_cube() {
+        let a = cells(Vec3::new(0.1, 0.2, 0.3));
+        assert_eq!(a, cells(Vec3::new(0.9, 0.8, 0.7)));
+        assert!((0.0..1.0).contains(&a));
+    }
+}
