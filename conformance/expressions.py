@@ -160,7 +160,9 @@ def _close(x: str, y: str, tolerance: float) -> bool:
         fx, fy = float(x), float(y)
     except ValueError:
         return False
-    if not (math.isfinite(fx) and math.isfinite(fy)):
+    if math.isnan(fx) or math.isnan(fy):
+        return math.isnan(fx) and math.isnan(fy)  # "nan", "-nan" and "NaN" alike
+    if math.isinf(fx) or math.isinf(fy):
         return fx == fy
     return abs(fx - fy) <= tolerance * max(1.0, abs(fx))
 

@@ -35,7 +35,8 @@ tr.scene{cursor:pointer} tr.scene:hover{background:#f6f6ff} tr.open{background:#
 #pictures{display:flex;gap:6px} #pictures figure{flex:1;margin:0;text-align:center}
 #pictures img{width:100%;image-rendering:pixelated;border:1px solid #ccc}
 pre{white-space:pre-wrap;background:#eee;padding:4px;font-size:12px}
-.summary td,.summary th{text-align:right} .figs img{margin-right:1em;max-width:45%}
+.summary td,.summary th{text-align:right} .summary th{white-space:normal;max-width:9em}
+.summary td.name{text-align:left} .figs img{margin-right:1em;max-width:45%}
 """
 
 _SCRIPT = r"""

@@ -52,6 +52,8 @@ def test_agreement_rules() -> None:
     assert not agree(one, Evaluation("float", ("1.000001000000000",)), 1e-9)
     assert not agree(Evaluation("float", ("inf",)), Evaluation("float", ("-inf",)), 1e-9)
     assert agree(Evaluation("float", ("inf",)), Evaluation("float", ("inf",)), 1e-9)
+    assert agree(Evaluation("float", ("-nan",)), Evaluation("float", ("NaN",)), 1e-9)
+    assert not agree(Evaluation("float", ("nan",)), Evaluation("float", ("0.0",)), 1e-9)
     assert not agree(Evaluation("string", ("a",)), Evaluation("string", ("a ",)), 1e-9)
     assert not agree(one, Evaluation(None, error="Parse Error"), 1e-9)
 

@@ -11,14 +11,18 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 
 from conformance import defaults
 from conformance.cache import ReferenceCache
 from conformance.evaluate import Suite, Verdict, safe_name
 from conformance.manifest import Scene, load_manifest
+from conformance.metrics import save_rgb
 from conformance.render import PovrayMissing, Renderer, reference_renderer
 from conformance.report import ReportSpec, write_report
+from conformance.tests.conftest import fake_suite
+from conformance.tests.fakes import pattern_image
 
 SCENES = load_manifest(defaults.MANIFEST)
 
@@ -37,18 +41,38 @@ def references() -> ReferenceCache:
     return ReferenceCache(defaults.CACHE_DIR, povray, version)
 
 
-@pytest.mark.parametrize("scene", [_param(s) for s in SCENES])
-def test_scene_matches_povray(scene: Scene, references: ReferenceCache) -> None:
-    """On a miss, the scene's report (pictures, metrics, command lines) is kept in
-    conformance/.cache/report/<scene>/ and the failure names it."""
-    candidate = Renderer(tuple(defaults.candidate_argv()), defaults.DEFAULT_TIMEOUT)
-    report = defaults.REPORT_DIR / safe_name(scene.name)
+def miss(suite: Suite, scene: Scene, report_root: Path) -> str | None:
+    """None when ``scene`` reaches its thresholds; else the failure message: the
+    metrics and the path of the scene's report, kept in ``report_root/<scene>/``."""
+    report = report_root / safe_name(scene.name)
     shutil.rmtree(report, ignore_errors=True)
     report.mkdir(parents=True)
-    outcome = Suite(references, candidate).evaluate(scene, report, pictures=True)
-    if not outcome.met_threshold:
-        page = write_report(report, [outcome], ReportSpec(title=f"povrs: {scene.name}"))
-        pytest.fail(f"{scene.name}: {outcome.message}\nreport: {page}", pytrace=False)
+    outcome = suite.evaluate(scene, report, pictures=True)
+    if outcome.met_threshold:
+        return None
+    page = write_report(report, [outcome], ReportSpec(title=f"povrs: {scene.name}"))
+    return f"{scene.name}: {outcome.message}\nreport: {page}"
+
+
+@pytest.mark.parametrize("scene", [_param(s) for s in SCENES])
+def test_scene_matches_povray(scene: Scene, references: ReferenceCache) -> None:
+    candidate = Renderer(tuple(defaults.candidate_argv()), defaults.DEFAULT_TIMEOUT)
+    message = miss(Suite(references, candidate), scene, defaults.REPORT_DIR)
+    if message is not None:
+        pytest.fail(message, pytrace=False)
+
+
+def test_a_miss_names_the_metrics_and_the_report(
+    tmp_path: Path, tiny_scene: Scene, picture: Path
+) -> None:
+    other = tmp_path / "other.png"
+    save_rgb(other, np.roll(pattern_image(), 4, axis=1))
+    message = miss(fake_suite(tmp_path, picture, other), tiny_scene, tmp_path / "reports")
+    assert message is not None
+    page = tmp_path / "reports" / "tiny" / "index.html"
+    assert "tiny: ssim 0." in message and "worst8x8" in message
+    assert message.endswith(f"report: {page}") and page.is_file()
+    assert miss(fake_suite(tmp_path / "same", picture, picture), tiny_scene, tmp_path) is None
 
 
 def test_manifest_is_not_empty() -> None:

@@ -18,6 +18,7 @@ import time
 from collections.abc import Iterator
 from pathlib import Path
 
+import psutil
 import pytest
 
 from conformance import defaults
@@ -106,9 +107,20 @@ def cluster(tmp_path: Path) -> Iterator[str]:
         wait_for_worker(address, logs)
         yield address
     finally:
+        # The worker's nanny starts the real worker as a child: end those too.
+        family = [c for p in procs for c in _descendants(p.pid)]
         for proc in reversed(procs):
             stop(proc)
     assert all(p.poll() is not None for p in procs), "a Dask process outlived the test"
+    _, alive = psutil.wait_procs(family, timeout=10)
+    assert not alive, f"Dask processes outlived the test: {alive}"
+
+
+def _descendants(pid: int) -> list[psutil.Process]:
+    try:
+        return psutil.Process(pid).children(recursive=True)
+    except psutil.NoSuchProcess:
+        return []
 
 
 def run_cli(tmp_path: Path, label: str, *extra: str) -> dict[str, object]:

@@ -84,14 +84,15 @@ pub fn cells(p: Vec3) -> f64 {
     rand(hash3d(cell(p.x), cell(p.y), cell(p.z))).min(1.0)
 }
 
+/// The three random numbers POV-Ray draws for unit cube (x, y, z), each in [0, 1).
+pub fn cube_randoms(x: i32, y: i32, z: i32) -> Vec3 {
+    let seed = hash3d(x, y, z);
+    Vec3::new(rand(seed), rand(seed + 1), rand(seed + 2))
+}
+
 /// The feature point of unit cube (x, y, z).
 fn feature_point(x: i32, y: i32, z: i32) -> Vec3 {
-    let seed = hash3d(x, y, z);
-    Vec3::new(
-        x as f64 + rand(seed),
-        y as f64 + rand(seed + 1),
-        z as f64 + rand(seed + 2),
-    )
+    Vec3::new(x as f64, y as f64, z as f64) + cube_randoms(x, y, z)
 }
 
 /// The 81 neighbour cubes crackle searches: offsets of at most 2 on each axis with at
@@ -183,6 +184,50 @@ pub fn crackle(p: Vec3, c: &Crackle, generator: u32) -> f64 {
         c.form.x * d[0] + c.form.y * d[1] + c.form.z * d[2]
     };
     v.clamp(0.0, 1.0)
+}
+
+/// POV-Ray's `PickInCube`: the feature point of the unit cube holding `v` (cubes offset
+/// by −1e-10).
+fn pick_in_cube(v: Vec3) -> Vec3 {
+    let cube = |c: f64| (c - EPSILON).floor() as i32;
+    feature_point(cube(v.x), cube(v.y), cube(v.z))
+}
+
+/// `facets` (normal only): the nearest feature point to the normal (or, with `coords`,
+/// to the point) scaled by 1/size. Without `coords` POV-Ray takes that point itself as
+/// the new normal; with `coords` the normal is tilted by the noise gradient there, less
+/// its component along the normal. The unity metric sums signed differences, as
+/// POV-Ray does. (POV-Ray's per-thread cache of the last cube, keyed by a hash that
+/// different cubes can share, is not reproduced.)
+pub fn facets(q: Vec3, n: Vec3, coords: f64, size: f64, metric: f64) -> Vec3 {
+    let n = n.normalize();
+    let scale = if size < 1e-6 { 1e6 } else { 1.0 / size };
+    let tv = if coords != 0.0 { q } else { n } * scale;
+    let distance = |d: Vec3| {
+        if metric == 2.0 {
+            d.dot(d)
+        } else if metric == 1.0 {
+            d.x + d.y + d.z
+        } else {
+            metric_sum(d, metric)
+        }
+    };
+    let mut nearest = Vec3::ZERO;
+    let mut best = f64::INFINITY;
+    for o in neighbours() {
+        let add = Vec3::new(o[0] as f64, o[1] as f64, o[2] as f64);
+        let c = pick_in_cube(tv + add);
+        let s = distance(c - tv);
+        if s < best {
+            (best, nearest) = (s, c);
+        }
+    }
+    if coords == 0.0 {
+        return nearest;
+    }
+    let pert = crate::noise::dnoise(nearest);
+    let along = n * pert.dot(n);
+    n + (pert - along) * coords
 }
 
 #[cfg(test)]

@@ -25,6 +25,7 @@ pub mod lighting;
 pub mod material;
 pub mod math;
 pub mod noise;
+pub mod noise_normals;
 pub mod noise_patterns;
 pub mod normal;
 pub mod output;

@@ -239,7 +239,12 @@ pub fn noise(p: Vec3, generator: u32) -> f64 {
         RANGE_CORRECTED => (lattice_sum(p) + 1.05242) * 0.48985582,
         _ => lattice_sum(p) + 0.5,
     };
-    v.clamp(0.0, 1.0)
+    // Absurdly large coordinates can make NaN; they get 0 rather than poisoning colours.
+    if v.is_nan() {
+        0.0
+    } else {
+        v.clamp(0.0, 1.0)
+    }
 }
 
 /// POV-Ray's `DNoise`: three decorrelated lattice noises (gradient slots 8 and 16 further
@@ -368,6 +373,16 @@ mod tests {
                 assert!((0.0..=1.0).contains(&v));
                 let step = noise(p + Vec3::splat(1e-7), g) - v;
                 assert!(step.abs() < 1e-5, "generator {g} jumps at {p:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn absurd_coordinates_give_values_in_range() {
+        for g in [ORIGINAL, RANGE_CORRECTED, PERLIN] {
+            for v in [1e300, -1e300, f64::INFINITY, f64::NAN, 3e9] {
+                let n = noise(Vec3::splat(v), g);
+                assert!((0.0..=1.0).contains(&n), "generator {g} at {v}: {n}");
             }
         }
     }

@@ -64,7 +64,11 @@ fn rings(q: Vec3, amount: f64, m: &PatternModifiers, ctx: &NoiseContext, waves: 
             0.0 => 1.0,
             l => l,
         };
-        let (freq, weight) = if waves { (frequency * f, 1.0 / f) } else { (frequency, 1.0) };
+        let (freq, weight) = if waves {
+            (frequency * f, 1.0 / f)
+        } else {
+            (frequency, 1.0)
+        };
         let scalar = cycloidal(len * freq + phase) * amount * weight;
         sum += d * (scalar / (len * count));
     }

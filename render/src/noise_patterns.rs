@@ -232,6 +232,20 @@ impl WaveSources {
         WaveSources { sources }
     }
 
+    /// How many wave sources there are (`number_of_waves`).
+    pub fn len(&self) -> usize {
+        self.sources.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.sources.is_empty()
+    }
+
+    /// Each source's centre and frequency.
+    pub fn iter(&self) -> impl Iterator<Item = (Vec3, f64)> + '_ {
+        self.sources.iter().copied()
+    }
+
     /// Distance to each centre (1 at a centre itself) and that centre's frequency.
     fn each(&self, p: Vec3) -> impl Iterator<Item = (f64, f64)> + '_ {
         self.sources.iter().map(move |&(c, f)| {

@@ -29,6 +29,10 @@ struct Region {
 }
 
 impl Region {
+    fn contains(&self, x: u32, y: u32) -> bool {
+        (self.x0..self.x1).contains(&x) && (self.y0..self.y1).contains(&y)
+    }
+
     fn of(opts: &RenderOptions) -> Region {
         let clampx = |v: Option<u32>, d: u32| v.unwrap_or(d).min(opts.width);
         let clampy = |v: Option<u32>, d: u32| v.unwrap_or(d).min(opts.height);
@@ -153,21 +157,7 @@ fn render_aa(
         },
         alpha: opts.output_alpha,
     };
-    let mut blocks = Vec::new();
-    let mut by = r.y0;
-    while by < r.y1 {
-        let mut bx = r.x0;
-        while bx < r.x1 {
-            blocks.push(Region {
-                x0: bx,
-                x1: (bx + BLOCK).min(r.x1),
-                y0: by,
-                y1: (by + BLOCK).min(r.y1),
-            });
-            bx += BLOCK;
-        }
-        by += BLOCK;
-    }
+    let blocks = grid_blocks(r, opts.width, opts.height);
     let done: Vec<(Region, Vec<Sample>, Stats)> = blocks
         .into_par_iter()
         .map_init(
@@ -185,13 +175,40 @@ fn render_aa(
         let bw = (b.x1 - b.x0) as usize;
         for (j, y) in (b.y0..b.y1).enumerate() {
             for (i, x) in (b.x0..b.x1).enumerate() {
+                if !r.contains(x, y) {
+                    continue;
+                }
                 let s = px[j * bw + i];
+                total.pixels += 1;
                 image.set(x, y, to_pixel(TraceColour { rgb: s.rgb, t: s.t }));
             }
         }
         total += &stats;
     }
     total
+}
+
+/// The render blocks that touch `r`. Blocks sit on the image's 32-pixel grid, not the
+/// region's, and are traced whole: a pixel's AA decision depends on its left and upper
+/// neighbours inside the block, so only whole grid blocks make a region render
+/// byte-identical to the same pixels of a full render.
+fn grid_blocks(r: Region, width: u32, height: u32) -> Vec<Region> {
+    let mut blocks = Vec::new();
+    let mut by = r.y0 / BLOCK * BLOCK;
+    while by < r.y1 {
+        let mut bx = r.x0 / BLOCK * BLOCK;
+        while bx < r.x1 {
+            blocks.push(Region {
+                x0: bx,
+                x1: (bx + BLOCK).min(width),
+                y0: by,
+                y1: (by + BLOCK).min(height),
+            });
+            bx += BLOCK;
+        }
+        by += BLOCK;
+    }
+    blocks
 }
 
 /// NonAdaptiveSupersamplingM1 for one block: the row above and the column left of the
@@ -215,7 +232,6 @@ fn aa_block(tr: &mut Tracer, b: Region, p: &AaParams) -> Vec<Sample> {
         for i in 1..bw {
             let x = (b.x0 as usize + i - 1) as f64;
             px[at(i, j)] = Sample::of(sample(tr, x, y, p.alpha));
-            tr.stats.pixels += 1;
             let (l, t, c) = (at(i - 1, j), at(i, j - 1), at(i, j));
             let left_diff = px[l].distance(&px[c], p.working_gamma) >= p.threshold;
             let top_diff = px[t].distance(&px[c], p.working_gamma) >= p.threshold;

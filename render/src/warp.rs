@@ -12,17 +12,16 @@ const COORDINATE_LIMIT: f64 = 1.0e17;
 
 /// The pattern-space point for `p` (already through the inverse of the pigment's own
 /// `transform`). `skip_classic_turbulence` is set for patterns that apply it themselves
-/// (`noise_patterns::handles_turbulence`). `None` when a warp needs what is not built yet
-/// (a black hole with `turbulence`, whose random offsets are not reproduced).
-pub fn pattern_point(p: Vec3, m: &PatternModifiers, skip_classic_turbulence: bool) -> Option<Vec3> {
+/// (`noise_patterns::handles_turbulence`).
+pub fn pattern_point(p: Vec3, m: &PatternModifiers, skip_classic_turbulence: bool) -> Vec3 {
     let mut q = p;
     for w in m.warps.iter().rev() {
-        q = apply(q, w)?;
+        q = apply(q, w);
     }
     if let (Some(t), false) = (&m.turbulence, skip_classic_turbulence) {
         q = turbulence_warp(q, t);
     }
-    Some(Vec3::new(clamp(q.x), clamp(q.y), clamp(q.z)))
+    Vec3::new(clamp(q.x), clamp(q.y), clamp(q.z))
 }
 
 /// The displacement of a turbulence warp (classic or `warp { turbulence }`).
@@ -34,8 +33,8 @@ fn clamp(v: f64) -> f64 {
     v.clamp(-COORDINATE_LIMIT, COORDINATE_LIMIT)
 }
 
-fn apply(p: Vec3, w: &Warp) -> Option<Vec3> {
-    Some(match w {
+fn apply(p: Vec3, w: &Warp) -> Vec3 {
+    match w {
         Warp::Transform(t) => t.inv_point(p),
         Warp::Turbulence(t) => turbulence_warp(p, t),
         Warp::Repeat {
@@ -44,7 +43,7 @@ fn apply(p: Vec3, w: &Warp) -> Option<Vec3> {
             offset,
             flip,
         } => repeat(p, *axis, *width, *offset, *flip),
-        Warp::BlackHole(bh) => black_hole(p, bh)?,
+        Warp::BlackHole(bh) => black_hole(p, bh),
         Warp::Mapping {
             kind,
             orientation,
@@ -63,16 +62,20 @@ fn apply(p: Vec3, w: &Warp) -> Option<Vec3> {
             offset,
         } => orient(Vec3::new(p.x, p.y, *offset), *orientation),
         Warp::Cubic => cubic(p),
-    })
+    }
 }
 
 /// `repeat`: the slab along `axis` is copied every `width`, odd copies optionally
 /// mirrored, each copy shifted by `offset` per slab.
 fn repeat(p: Vec3, axis: usize, width: f64, offset: Vec3, flip: Vec3) -> Vec3 {
     let mut c = p.to_array();
-    // POV-Ray keeps the slab number in single precision.
-    let block = (p[axis] / width).floor() as f32 as f64;
-    c[axis] = p[axis] - block * width;
+    // POV-Ray keeps the width and the slab number in single precision, and multiplies
+    // them in single precision too.
+    let width32 = width as f32;
+    let width = width32 as f64;
+    let block32 = (p[axis] / width).floor() as f32;
+    let block = block32 as f64;
+    c[axis] = p[axis] - (block32 * width32) as f64;
     if (block as i32) & 1 == 1 {
         c = [c[0] * flip.x, c[1] * flip.y, c[2] * flip.z];
         if flip[axis] < 0.0 {
@@ -84,12 +87,9 @@ fn repeat(p: Vec3, axis: usize, width: f64, offset: Vec3, flip: Vec3) -> Vec3 {
 
 /// `black_hole`: points inside the radius are pulled toward (or, inverted, pushed from)
 /// the centre by `strength · (1 − d/r)^falloff`, at most all the way.
-fn black_hole(p: Vec3, bh: &BlackHole) -> Option<Vec3> {
+fn black_hole(p: Vec3, bh: &BlackHole) -> Vec3 {
     let mut centre = bh.center;
     if let Some(cell) = bh.repeat {
-        if bh.uncertainty.is_some() {
-            return None;
-        }
         let block = |v: f64, c: f64| {
             if c >= 1e-10 {
                 (v / c).floor() as i32
@@ -97,20 +97,20 @@ fn black_hole(p: Vec3, bh: &BlackHole) -> Option<Vec3> {
                 0
             }
         };
-        let n = Vec3::new(
-            block(p.x, cell.x) as f64,
-            block(p.y, cell.y) as f64,
-            block(p.z, cell.z) as f64,
-        );
-        centre += cell.mul_elem(n);
+        let (bx, by, bz) = (block(p.x, cell.x), block(p.y, cell.y), block(p.z, cell.z));
+        if let Some(u) = bh.uncertainty {
+            // Each copy's centre moves by a repeatable random fraction of `turbulence`.
+            centre += crate::cell_patterns::cube_randoms(bx, by, bz).mul_elem(u);
+        }
+        centre += cell.mul_elem(Vec3::new(bx as f64, by as f64, bz as f64));
     }
     let delta = p - centre;
     let d = delta.length();
     if d >= bh.radius || bh.kind != 0 {
-        return Some(p);
+        return p;
     }
     let strength = (((bh.radius - d) / bh.radius).powf(bh.falloff) * bh.strength).min(1.0);
-    Some(p + delta * if bh.inverse { -strength } else { strength })
+    p + delta * if bh.inverse { -strength } else { strength }
 }
 
 /// The angle around y from +x, as a fraction of a turn (0 … 1).
@@ -247,7 +247,7 @@ mod tests {
             Warp::Transform(Transform::scale(Vec3::splat(2.0))),
             Warp::Transform(Transform::translate(Vec3::X)),
         ]);
-        let q = pattern_point(Vec3::new(3.0, 0.0, 0.0), &m, false).unwrap();
+        let q = pattern_point(Vec3::new(3.0, 0.0, 0.0), &m, false);
         assert_eq!(q, Vec3::new(1.0, 0.0, 0.0));
     }
 
@@ -259,7 +259,7 @@ mod tests {
             offset: Vec3::new(0.0, 1.0, 0.0),
             flip: Vec3::new(-1.0, 1.0, 1.0),
         };
-        let q = pattern_point(Vec3::new(2.5, 0.0, 0.0), &with(vec![w]), false).unwrap();
+        let q = pattern_point(Vec3::new(2.5, 0.0, 0.0), &with(vec![w]), false);
         assert_eq!(q, Vec3::new(1.5, 1.0, 0.0));
     }
 
@@ -276,9 +276,9 @@ mod tests {
             uncertainty: None,
         };
         let m = with(vec![Warp::BlackHole(bh)]);
-        let q = pattern_point(Vec3::new(0.5, 0.0, 0.0), &m, false).unwrap();
+        let q = pattern_point(Vec3::new(0.5, 0.0, 0.0), &m, false);
         assert!((q.x - 0.75).abs() < 1e-15);
-        assert_eq!(pattern_point(Vec3::X * 2.0, &m, false), Some(Vec3::X * 2.0));
+        assert_eq!(pattern_point(Vec3::X * 2.0, &m, false), Vec3::X * 2.0);
     }
 
     #[test]
@@ -289,7 +289,7 @@ mod tests {
             dist_exp: 0.0,
             major_radius: 1.0,
         };
-        let q = pattern_point(Vec3::new(0.0, 0.3, 2.0), &with(vec![w]), false).unwrap();
+        let q = pattern_point(Vec3::new(0.0, 0.3, 2.0), &with(vec![w]), false);
         assert!((q - Vec3::new(0.25, 0.3, 2.0)).length() < 1e-15);
     }
 }

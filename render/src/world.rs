@@ -347,7 +347,9 @@ impl Builder {
         let inner = obj.interior_texture.as_deref().or(inh.interior_texture);
         let mut ws = Vec::new();
         let m = Material::compile(texture, inner, &mut ws);
-        self.warnings.absorb(ws, obj.span);
+        // Texture warnings keep their own location (if the AST has one) rather than the
+        // object's: a declared texture used by many objects is reported once.
+        self.warnings.absorb(ws, None);
         self.materials.push(m);
         self.materials.len() as u32 - 1
     }

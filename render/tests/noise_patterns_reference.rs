@@ -1,4 +1,4 @@
-//! The noise-based patterns and turbulence warps against values printed by real POV-Ray
+//! The noise-based patterns and the warps against values printed by real POV-Ray
 //! 3.7.0.10 through pattern functions (see the header of `data/patterns_reference.txt`).
 //! Each pattern is parsed by the scene grammar, so the warp order, defaults (marble's
 //! triangle wave, agate's turbulence) and per-pattern `noise_generator` are checked too.
@@ -27,6 +27,18 @@ fn body(name: &str, g: &str) -> String {
         "crackle_f" => "crackle form <0.3, -0.5, 0.9> offset 0.2",
         "crackle_m1" => "crackle metric 1 form <-0.5, 1, 0>",
         "crackle_m3" => "crackle metric 3 offset 0.1",
+        "w_repeat" => "bozo warp { repeat x*0.7 offset <0.1, 0.2, 0.3> flip <1, 0, 1> }",
+        "w_bh" => "bozo warp { black_hole <0.5, 0, 0.2>, 1.3 strength 1.5 falloff 1.7 }",
+        "w_bh_rep" => "bozo warp { black_hole <0, 0, 0>, 0.4 repeat <1, 1, 1> inverse }",
+        "w_bh_unc" => {
+            "bozo warp { black_hole <0, 0, 0>, 0.4 repeat <1, 0, 1> turbulence <0.2, 0, 0.3> }"
+        }
+        "w_cyl" => "bozo warp { cylindrical }",
+        "w_cyl_o" => "bozo warp { cylindrical orientation y dist_exp 1 }",
+        "w_sph" => "bozo warp { spherical dist_exp 0.5 }",
+        "w_tor" => "bozo warp { toroidal major_radius 1.5 orientation x }",
+        "w_planar" => "bozo warp { planar x, 0.3 }",
+        "w_cubic" => "bozo warp { cubic }",
         "ripples_f" => "ripples frequency 3 phase 0.2",
         "waves_f" => "waves frequency 0.5 phase 0.4",
         plain => plain,
@@ -67,7 +79,7 @@ fn shaped(raw: f64, pg: &Pigment) -> f64 {
 
 fn evaluate(pg: &Pigment, p: Vec3, ctx: &NoiseContext) -> f64 {
     let skip = noise_patterns::handles_turbulence(&pg.pattern);
-    let q = pattern_point(pg.transform.inv_point(p), &pg.modifiers, skip).expect("a warp");
+    let q = pattern_point(pg.transform.inv_point(p), &pg.modifiers, skip);
     let raw = noise_patterns::value(&pg.pattern, q, &pg.modifiers, ctx).expect("a noise pattern");
     shaped(raw, pg)
 }
@@ -96,6 +108,6 @@ fn noise_patterns_match_povray() {
         }
     }
     println!("patterns: {compared} values, max |diff| {worst:e} at {worst_at}");
-    assert!(compared >= 7000);
+    assert!(compared >= 9000);
     assert!(worst <= TOLERANCE, "differs by {worst} at {worst_at}");
 }

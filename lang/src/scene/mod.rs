@@ -46,6 +46,11 @@ pub fn parse_scene(p: &mut Parser) -> PResult<Scene> {
     }
     scene.language_version = p.language_version();
     scene.version_set = p.version_set();
+    // Each `#version` picks the noise generator until one is set explicitly: the
+    // original one before 3.5, so the version in force at the end decides.
+    if scene.version_set && !state.settings.noise_generator && scene.language_version < 3.5 {
+        scene.global.noise_generator = 1;
+    }
     Ok(scene)
 }
 
@@ -53,7 +58,7 @@ pub fn parse_scene(p: &mut Parser) -> PResult<Scene> {
 #[derive(Default)]
 struct TopLevel {
     had_camera: bool,
-    gamma_seen: bool,
+    settings: settings::SettingsSeen,
 }
 
 /// One top-level statement; `false` at end of input.
@@ -77,7 +82,7 @@ fn parse_statement(p: &mut Parser, scene: &mut Scene, state: &mut TopLevel) -> P
         }
         Some("global_settings") => {
             p.next()?;
-            settings::parse_global_settings(p, &mut scene.global, &mut state.gamma_seen)?;
+            settings::parse_global_settings(p, &mut scene.global, &mut state.settings)?;
         }
         Some("background") => {
             p.next()?;

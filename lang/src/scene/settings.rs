@@ -20,12 +20,21 @@ const SETTINGS: &[&str] = &[
     "charset", "radiosity", "photons", "subsurface",
 ];
 
-/// Parses `global_settings { … }` into `g`; the keyword is consumed. `gamma_seen` tracks
-/// `assumed_gamma` across several `global_settings` statements.
+/// Settings whose earlier appearance matters to later statements.
+#[derive(Default)]
+pub struct SettingsSeen {
+    /// `assumed_gamma` was given (a later one is ignored).
+    pub gamma: bool,
+    /// `noise_generator` was given: `#version` no longer chooses the generator.
+    pub noise_generator: bool,
+}
+
+/// Parses `global_settings { … }` into `g`; the keyword is consumed. `seen` tracks
+/// settings across several `global_settings` statements.
 pub fn parse_global_settings(
     p: &mut Parser,
     g: &mut GlobalSettings,
-    gamma_seen: &mut bool,
+    seen: &mut SettingsSeen,
 ) -> PResult<()> {
     open(p, "global_settings")?;
     while let Some(kw) = peek_keyword(p)? {
@@ -35,13 +44,14 @@ pub fn parse_global_settings(
         let span = p.next()?.span;
         if kw == "assumed_gamma" {
             let gamma = parse_gamma(p, span)?;
-            if *gamma_seen {
+            if seen.gamma {
                 p.warn("New instance of assumed_gamma ignored", span);
             } else {
-                *gamma_seen = true;
+                seen.gamma = true;
                 g.assumed_gamma = gamma;
             }
         } else {
+            seen.noise_generator |= kw == "noise_generator";
             parse_setting(p, g, kw, span)?;
         }
     }

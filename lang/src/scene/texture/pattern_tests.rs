@@ -235,3 +235,28 @@ fn patterned_textures_keep_their_pattern_and_entries() {
         "Keyword 'texture_map' can only be used in a texture statement."
     );
 }
+
+#[test]
+fn scene_noise_generator_follows_the_version_until_set() {
+    let g = |src: &str| super::super::test_scene(src).global.noise_generator;
+    let obj = "sphere { 0, 1 pigment { bozo } }";
+    assert_eq!(g(&format!("#version 3.1;\n{obj}")), 1);
+    assert_eq!(g(&format!("#version 3.7;\n{obj}")), 2);
+    assert_eq!(g(obj), 2);
+    let explicit = format!("global_settings {{ noise_generator 2 }}\n#version 3.1;\n{obj}");
+    assert_eq!(g(&explicit), 2);
+}
+
+#[test]
+fn list_normals_become_an_indexed_normal_map() {
+    let n = normal("checker normal { bumps 0.3 } normal { dents 0.2 } scale 2");
+    let NormalMap::Normals(map) = &n.map else {
+        panic!("no list");
+    };
+    assert_eq!(map.len(), 2);
+    assert_eq!((map[0].0, map[1].0), (0.0, 1.0));
+    assert!(matches!(map[1].1.pattern, Pattern::Dents) && map[1].1.amount == 0.2);
+    let n = normal("hexagon normal { bumps }");
+    assert!(matches!(&n.map, NormalMap::Normals(m) if m.len() == 3 && m[2].1.amount == 0.0));
+    assert!(matches!(normal("checker 0.4").map, NormalMap::None));
+}

@@ -233,7 +233,8 @@ fn parse_pattern_type(p: &mut Parser, w: &mut Work, kind: Kind) -> PResult<()> {
     }
     match (start.list, kind) {
         (Some(defaults), Kind::Texture) => w.textures = parse_texture_list(p, defaults.len())?,
-        (Some(defaults), _) => w.list = parse_blend_list(p, defaults, kind)?,
+        (Some(defaults), Kind::Normal) => w.normal_map = parse_normal_list(p, defaults.len())?,
+        (Some(defaults), Kind::Pigment) => w.list = parse_blend_list(p, defaults)?,
         (None, _) => {}
     }
     Ok(())
@@ -253,17 +254,9 @@ fn parse_texture_list(p: &mut Parser, count: usize) -> PResult<Vec<Vec<Texture>>
 }
 
 /// `checker A, B` etc.: colours or `pigment {…}` items, missing ones from `defaults`.
-fn parse_blend_list(p: &mut Parser, defaults: &[Colour], kind: Kind) -> PResult<Vec<PigmentEntry>> {
+fn parse_blend_list(p: &mut Parser, defaults: &[Colour]) -> PResult<Vec<PigmentEntry>> {
     let mut list = Vec::new();
     while list.len() < defaults.len() {
-        if kind == Kind::Normal {
-            let span = p.peek()?.span;
-            if !p.eat_keyword("normal")? {
-                break;
-            }
-            skip_block_with_warning(p, "normal", span)?;
-            continue;
-        }
         if p.eat_keyword("pigment")? {
             let pg = parse_pigment(p, super::default_texture(p).pigment)?;
             list.push(PigmentEntry::Pigment(Box::new(pg)));
@@ -274,14 +267,38 @@ fn parse_blend_list(p: &mut Parser, defaults: &[Colour], kind: Kind) -> PResult<
         }
         comma(p)?;
     }
-    if kind == Kind::Pigment {
-        list.extend(
-            defaults[list.len()..]
-                .iter()
-                .map(|&c| PigmentEntry::Colour(c)),
-        );
-    }
+    list.extend(
+        defaults[list.len()..]
+            .iter()
+            .map(|&c| PigmentEntry::Colour(c)),
+    );
     Ok(list)
+}
+
+/// `checker normal {…} normal {…}` etc.: POV-Ray keeps them as a normal map whose entry
+/// values are the cell indices 0, 1, 2 …; missing entries are flat.
+fn parse_normal_list(p: &mut Parser, count: usize) -> PResult<NormalMap> {
+    let mut list = Vec::new();
+    while list.len() < count && p.eat_keyword("normal")? {
+        let base = super::default_texture(p).normal;
+        let flat = Normal {
+            amount: 0.0,
+            ..Normal::default()
+        };
+        list.push(parse_normal(p, base)?.unwrap_or(flat));
+        comma(p)?;
+    }
+    if list.is_empty() {
+        return Ok(NormalMap::None);
+    }
+    while list.len() < count {
+        list.push(Normal {
+            amount: 0.0,
+            ..Normal::default()
+        });
+    }
+    let entries = list.into_iter().enumerate().map(|(i, n)| (i as f64, n));
+    Ok(NormalMap::Normals(entries.collect()))
 }
 
 /// All modifiers up to the closing brace, then POV-Ray's end-of-pattern checks.
