@@ -18,7 +18,9 @@ pub mod camera;
 pub mod cell_patterns;
 pub mod cli;
 pub mod colour;
+pub mod explain;
 pub mod film;
+pub mod fractal_patterns;
 pub mod interior;
 pub mod jitter;
 pub mod lighting;
@@ -39,6 +41,7 @@ pub mod shapes;
 pub mod sky;
 pub mod stats;
 pub mod trace;
+pub mod unsupported;
 pub mod warp;
 pub mod world;
 
@@ -70,6 +73,9 @@ pub struct RenderOptions {
     pub end_row: Option<u32>,
     pub start_col: Option<u32>,
     pub end_col: Option<u32>,
+    /// Acceleration structure for the top-level objects (`--accel`); the image does not
+    /// depend on it.
+    pub accel: accel::AccelKind,
 }
 
 impl Default for RenderOptions {
@@ -87,6 +93,7 @@ impl Default for RenderOptions {
             end_row: None,
             start_col: None,
             end_col: None,
+            accel: accel::AccelKind::Bvh,
         }
     }
 }
@@ -104,7 +111,7 @@ pub struct RenderResult {
 /// Renders `scene` as POV-Ray 3.7 would. The image is in working space; the same
 /// options always give the same pixels, whatever the thread count.
 pub fn render(scene: &Scene, opts: &RenderOptions) -> RenderResult {
-    let (world, warnings) = world::World::build(scene, opts.width, opts.height);
+    let (world, warnings) = world::World::build_with(scene, opts.width, opts.height, opts.accel);
     let (image, stats) = raster::render_image(&world, opts);
     RenderResult {
         image,

@@ -1,11 +1,20 @@
-//! Materials: an object's compiled texture layers (top layer first), its optional
-//! interior texture, and whether it is fully opaque (opaque objects block shadow rays
-//! without evaluating their pigment).
+//! Materials: an object's compiled texture (layers, top layer first, or a patterned
+//! texture picking or blending other textures), its optional interior texture, and
+//! whether it is fully opaque (opaque objects block shadow rays without evaluating their
+//! pigment). A patterned texture resolves at a point into a few weighted [`Piece`]s,
+//! each a layer stack with the (warped) point its pigments and normals are looked up
+//! at; the shader shades each and averages the colours (trace.cpp
+//! `ComputeOneTextureColour`).
 
+use crate::math::Vec3;
+use crate::noise_patterns::NoiseContext;
 use crate::normal::NormalFn;
+use crate::patterns::{self, Lookup, PatternFn};
 use crate::pigment::Pigment;
+use crate::unsupported::{self, Feature};
 use lang::ast::{self, Finish};
 use lang::diag::Diagnostic;
+use std::sync::Arc;
 
 #[derive(Clone, Debug)]
 pub struct Layer {
@@ -14,11 +23,70 @@ pub struct Layer {
     pub finish: Finish,
 }
 
+/// A texture: a plain layer stack or a pattern over other textures.
+#[derive(Clone, Debug)]
+enum Node {
+    Plain(Vec<Layer>),
+    Patterned(Box<Patterned>),
+}
+
+#[derive(Clone, Debug)]
+struct Patterned {
+    lookup: Lookup,
+    /// Blend-map entries (single-precision values); list patterns use 0, 1, 2 ….
+    entries: Vec<(f64, Node)>,
+}
+
+/// Most pieces a patterned texture resolves into; deeper blends merge into the last.
+pub const MAX_PIECES: usize = 8;
+
+/// One layer stack of a resolved texture, its weight, and its texture-space point.
+#[derive(Clone, Copy, Debug)]
+pub struct Piece<'a> {
+    pub layers: &'a [Layer],
+    pub weight: f64,
+    pub point: Vec3,
+}
+
+/// The resolved texture at a point (allocation-free).
+#[derive(Clone, Copy, Debug)]
+pub struct Pieces<'a> {
+    items: [Piece<'a>; MAX_PIECES],
+    len: usize,
+}
+
+impl<'a> Pieces<'a> {
+    fn new() -> Pieces<'a> {
+        let empty = Piece {
+            layers: &[],
+            weight: 0.0,
+            point: Vec3::ZERO,
+        };
+        Pieces {
+            items: [empty; MAX_PIECES],
+            len: 0,
+        }
+    }
+
+    fn push(&mut self, piece: Piece<'a>) {
+        if self.len < MAX_PIECES {
+            self.items[self.len] = piece;
+            self.len += 1;
+        } else {
+            self.items[MAX_PIECES - 1].weight += piece.weight;
+        }
+    }
+
+    pub fn as_slice(&self) -> &[Piece<'a>] {
+        &self.items[..self.len]
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct Material {
-    pub layers: Vec<Layer>,
+    front: Node,
     /// Used when the ray hits the back of the surface.
-    pub interior_layers: Option<Vec<Layer>>,
+    back: Option<Node>,
     pub opaque: bool,
 }
 
@@ -36,31 +104,91 @@ impl Material {
     pub fn compile(
         texture: &[ast::Texture],
         interior: Option<&[ast::Texture]>,
+        noise: &Arc<NoiseContext>,
         warnings: &mut Vec<Diagnostic>,
     ) -> Material {
-        let layers = compile_layers(texture, warnings);
-        let interior_layers = interior.map(|t| compile_layers(t, warnings));
-        let opaque = layers.iter().all(|l| l.pigment.is_opaque())
-            && interior_layers
-                .as_ref()
-                .is_none_or(|ls| ls.iter().all(|l| l.pigment.is_opaque()));
+        let front = compile_node(texture, noise, warnings);
+        let back = interior.map(|t| compile_node(t, noise, warnings));
+        let opaque = front.is_opaque() && back.as_ref().is_none_or(Node::is_opaque);
         Material {
-            layers,
-            interior_layers,
+            front,
+            back,
             opaque,
         }
     }
 
-    /// The layers seen from the front (`back == false`) or the back of the surface.
-    pub fn layers(&self, back: bool) -> &[Layer] {
-        match (&self.interior_layers, back) {
+    fn node(&self, back: bool) -> &Node {
+        match (&self.back, back) {
             (Some(inner), true) => inner,
-            _ => &self.layers,
+            _ => &self.front,
         }
+    }
+
+    /// The texture seen from the front (`back == false`) or the back of the surface at
+    /// world point `p`.
+    pub fn pieces(&self, p: Vec3, back: bool) -> Pieces<'_> {
+        let mut out = Pieces::new();
+        self.node(back).resolve(p, 1.0, &mut out);
+        out
     }
 }
 
-fn compile_layers(texture: &[ast::Texture], warnings: &mut Vec<Diagnostic>) -> Vec<Layer> {
+impl Node {
+    fn is_opaque(&self) -> bool {
+        match self {
+            Node::Plain(layers) => layers.iter().all(|l| l.pigment.is_opaque()),
+            Node::Patterned(pt) => pt.entries.iter().all(|(_, n)| n.is_opaque()),
+        }
+    }
+
+    fn resolve<'a>(&'a self, p: Vec3, weight: f64, out: &mut Pieces<'a>) {
+        let pt = match self {
+            Node::Plain(layers) => {
+                return out.push(Piece {
+                    layers,
+                    weight,
+                    point: p,
+                })
+            }
+            Node::Patterned(pt) => pt,
+        };
+        let Some(last) = pt.entries.len().checked_sub(1) else {
+            return;
+        };
+        let q = pt.lookup.point(p);
+        if let PatternFn::Average = pt.lookup.pattern {
+            let weights = patterns::average_weights(pt.entries.iter().map(|(v, _)| *v));
+            for (w, (_, node)) in weights.zip(&pt.entries) {
+                node.resolve(q, weight * w, out);
+            }
+            return;
+        }
+        let v = pt.lookup.value(q);
+        // Search_Blend_Map, as for colour maps.
+        let i = if v >= pt.entries[last].0 {
+            last
+        } else {
+            pt.entries
+                .iter()
+                .position(|(ev, _)| *ev >= v)
+                .unwrap_or(last)
+        };
+        let (cv, cur) = &pt.entries[i];
+        if i == 0 || *cv == v || v >= pt.entries[last].0 {
+            return cur.resolve(q, weight, out);
+        }
+        let (pv, prev) = &pt.entries[i - 1];
+        let f = (v - pv) / (cv - pv);
+        cur.resolve(q, weight * f, out);
+        prev.resolve(q, weight * (1.0 - f), out);
+    }
+}
+
+fn compile_node(
+    texture: &[ast::Texture],
+    noise: &Arc<NoiseContext>,
+    warnings: &mut Vec<Diagnostic>,
+) -> Node {
     let default;
     let texture = if texture.is_empty() {
         default = Material::default_texture();
@@ -68,35 +196,139 @@ fn compile_layers(texture: &[ast::Texture], warnings: &mut Vec<Diagnostic>) -> V
     } else {
         texture
     };
-    texture
-        .iter()
-        .map(|t| {
-            if t.finish.irid > 0.0 && t.finish.irid_turbulence != 0.0 {
-                warnings.push(Diagnostic::warning(
-                    "irid turbulence needs POV-Ray's noise, which is not supported; ignored",
-                    None,
-                ));
-            }
-            if t.pattern.is_some() {
-                warnings.push(Diagnostic::warning(
-                    "patterned textures (texture_map, checker texture …) are not supported; ignored",
-                    None,
-                ));
-            }
-            if t.finish.crand > 0.0 {
-                warnings.push(Diagnostic::warning(
-                    "finish crand is not supported; ignored",
-                    None,
-                ));
-            }
-            Layer {
-                pigment: Pigment::compile(&t.pigment, warnings),
-                normal: t
-                    .normal
-                    .as_ref()
-                    .and_then(|n| NormalFn::compile(n, warnings)),
-                finish: t.finish,
-            }
-        })
-        .collect()
+    // A patterned texture cannot be layered, so it comes alone.
+    if let Some(tp) = texture.iter().find_map(|t| t.pattern.as_deref()) {
+        if let Some(node) = compile_patterned(tp, noise, warnings) {
+            return node;
+        }
+    }
+    Node::Plain(
+        texture
+            .iter()
+            .map(|t| compile_layer(t, noise, warnings))
+            .collect(),
+    )
+}
+
+fn compile_patterned(
+    tp: &ast::TexturePattern,
+    noise: &Arc<NoiseContext>,
+    warnings: &mut Vec<Diagnostic>,
+) -> Option<Node> {
+    let Some(lookup) = Lookup::new(&tp.pattern, &tp.modifiers, &tp.transform, noise, warnings)
+    else {
+        warnings.push(unsupported::warning(
+            Feature::TexturePattern(&patterns::keyword(&tp.pattern)),
+            patterns::span(&tp.pattern),
+        ));
+        let first = tp.map.first().map(|(_, t)| t).or(tp.list.first())?;
+        return Some(compile_node(first, noise, warnings));
+    };
+    let entries: Vec<(f64, Node)> = if lookup.pattern.is_discrete() {
+        tp.list
+            .iter()
+            .enumerate()
+            .map(|(i, t)| (i as f64, compile_node(t, noise, warnings)))
+            .collect()
+    } else {
+        tp.map
+            .iter()
+            .map(|(v, t)| (patterns::single(*v), compile_node(t, noise, warnings)))
+            .collect()
+    };
+    if entries.is_empty() {
+        return None;
+    }
+    Some(Node::Patterned(Box::new(Patterned { lookup, entries })))
+}
+
+fn compile_layer(
+    t: &ast::Texture,
+    noise: &Arc<NoiseContext>,
+    warnings: &mut Vec<Diagnostic>,
+) -> Layer {
+    if t.finish.irid > 0.0 && t.finish.irid_turbulence != 0.0 {
+        warnings.push(unsupported::warning(Feature::IridTurbulence, None));
+    }
+    if t.finish.crand > 0.0 {
+        warnings.push(unsupported::warning(Feature::Crand, None));
+    }
+    Layer {
+        pigment: Pigment::compile(&t.pigment, noise, warnings),
+        normal: t
+            .normal
+            .as_ref()
+            .and_then(|n| NormalFn::compile(n, noise, warnings)),
+        finish: t.finish,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::Transform;
+    use lang::ast::{Colour, Pattern, PatternModifiers, TexturePattern};
+
+    fn plain(c: Colour) -> Vec<ast::Texture> {
+        let mut t = Material::default_texture();
+        t[0].pigment = ast::Pigment::solid(c);
+        t
+    }
+
+    fn patterned(pattern: Pattern, list: Vec<Colour>, map: Vec<(f64, Colour)>) -> Material {
+        let mut t = Material::default_texture();
+        t[0].pattern = Some(Box::new(TexturePattern {
+            pattern,
+            list: list.into_iter().map(plain).collect(),
+            map: map.into_iter().map(|(v, c)| (v, plain(c))).collect(),
+            modifiers: PatternModifiers::default(),
+            transform: Transform::IDENTITY,
+        }));
+        let noise = Arc::new(NoiseContext::new(2, 10));
+        Material::compile(&t, None, &noise, &mut Vec::new())
+    }
+
+    fn colour_of(piece: &Piece) -> Colour {
+        piece.layers[0].pigment.eval(piece.point)
+    }
+
+    const RED: Colour = Colour::rgb(1.0, 0.0, 0.0);
+    const BLUE: Colour = Colour::rgb(0.0, 0.0, 1.0);
+
+    #[test]
+    fn checker_texture_picks_one_texture_per_cell() {
+        let m = patterned(Pattern::Checker, vec![RED, BLUE], vec![]);
+        let a = m.pieces(Vec3::splat(0.5), false);
+        let b = m.pieces(Vec3::new(1.5, 0.5, 0.5), false);
+        assert_eq!(a.as_slice().len(), 1);
+        assert_eq!(colour_of(&a.as_slice()[0]), RED);
+        assert_eq!(colour_of(&b.as_slice()[0]), BLUE);
+    }
+
+    #[test]
+    fn texture_map_blends_the_two_neighbouring_textures() {
+        let m = patterned(
+            Pattern::Gradient(Vec3::X),
+            vec![],
+            vec![(0.0, RED), (1.0, BLUE)],
+        );
+        let pieces = m.pieces(Vec3::new(0.25, 0.0, 0.0), false);
+        let weights: Vec<(Colour, f64)> = pieces
+            .as_slice()
+            .iter()
+            .map(|p| (colour_of(p), p.weight))
+            .collect();
+        assert_eq!(weights.len(), 2);
+        let red = weights.iter().find(|(c, _)| *c == RED).unwrap().1;
+        let blue = weights.iter().find(|(c, _)| *c == BLUE).unwrap().1;
+        assert!((red - 0.75).abs() < 1e-9 && (blue - 0.25).abs() < 1e-9);
+    }
+
+    #[test]
+    fn average_weights_every_entry_by_its_value() {
+        let m = patterned(Pattern::Average, vec![], vec![(1.0, RED), (3.0, BLUE)]);
+        let pieces = m.pieces(Vec3::ZERO, false);
+        let w: Vec<f64> = pieces.as_slice().iter().map(|p| p.weight).collect();
+        assert_eq!(w, [0.25, 0.75]);
+    }
 }

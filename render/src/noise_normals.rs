@@ -7,12 +7,8 @@
 use crate::math::Vec3;
 use crate::noise::{dnoise, noise};
 use crate::noise_patterns::{cycloidal, NoiseContext};
+use crate::patterns::single;
 use lang::ast::{Pattern, PatternModifiers};
-
-/// POV-Ray keeps a normal's amount, frequency and phase in single precision.
-fn single(v: f64) -> f64 {
-    v as f32 as f64
-}
 
 /// The normal `n` perturbed by a normal-only pattern at pattern-space point `q`, not yet
 /// normalised; `None` for patterns that use the generic tetrahedron sampling.

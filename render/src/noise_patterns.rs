@@ -2,11 +2,12 @@
 //! wrinkles, agate, marble, wood, spiral1/2, ripples and waves (and, through
 //! `cell_patterns`, cells and crackle). Each gives the raw pattern
 //! value, before the frequency/phase/wave shaping every pattern goes through afterwards.
-//! Ready to be wired into `patterns`; `warp::pattern_point` finds the point to evaluate
-//! them at.
+//! `patterns::PatternFn::Noise` evaluates them; `warp::pattern_point` finds the point
+//! to evaluate them at.
 
 use crate::math::Vec3;
 use crate::noise::{self, dnoise, dturbulence, noise, Octaves};
+use crate::patterns::single;
 use lang::ast::{Pattern, PatternModifiers, Turbulence};
 
 impl From<&Turbulence> for Octaves {
@@ -66,12 +67,6 @@ pub fn value(pattern: &Pattern, q: Vec3, m: &PatternModifiers, ctx: &NoiseContex
         Pattern::Waves => ctx.waves.waves(q, single(m.frequency), single(m.phase)),
         _ => return None,
     })
-}
-
-/// POV-Ray stores a pattern's frequency and phase (and agate_turb, omega, lambda) in
-/// single precision.
-fn single(v: f64) -> f64 {
-    v as f32 as f64
 }
 
 /// Whether the pattern applies the classic turbulence itself, so the point must not be

@@ -1,12 +1,20 @@
-//! Normal perturbation (§8.6) for patterns that are not bump-only: POV-Ray samples the
-//! pattern at four points of a small tetrahedron around the hit (delta 0.02) and tilts
-//! the normal by `-5 · amount · value` along each tetrahedron direction, in pattern
-//! space (normal.cpp `Perturb_Normal`, generic branch).
+//! Normal perturbation (§8.6, normal.cpp `Perturb_Normal`). The normal is taken into
+//! pattern space through the pattern's transforms (`Warp_Normal`), perturbed there and
+//! brought back (`UnWarp_Normal`). Three ways to perturb: a `normal_map` blends the
+//! perturbations of two sub-normals; the normal-only patterns (bumps, dents, wrinkles,
+//! ripples, waves, quilted, facets) add their own vector (`noise_normals`); every other
+//! pattern is sampled at four points of a small tetrahedron around the warped hit point
+//! and, through an optional `slope_map`, tilts the normal by `-5 · amount · value` along
+//! each tetrahedron direction.
 
-use crate::math::{Transform, Vec3};
-use crate::patterns::{self, PatternFn};
-use lang::ast::{self, NormalMap, Pattern, PatternModifiers};
+use crate::math::Vec3;
+use crate::noise_normals;
+use crate::noise_patterns::NoiseContext;
+use crate::patterns::{self, single, Lookup, PatternFn};
+use crate::unsupported::{self, Feature};
+use lang::ast::{self, NormalMap, Pattern};
 use lang::diag::Diagnostic;
+use std::sync::Arc;
 
 /// The sampling tetrahedron (unit vectors).
 const PYRAMID: [Vec3; 4] = [
@@ -19,75 +27,149 @@ const PYRAMID: [Vec3; 4] = [
 const DELTA: f64 = 0.02;
 
 #[derive(Clone, Debug)]
+enum Map {
+    None,
+    /// `slope_map` entries.
+    Slopes(Vec<(f64, [f64; 2])>),
+    /// `normal_map` entries (single-precision values); `None` leaves the normal as is.
+    Normals(Vec<(f64, Option<NormalFn>)>),
+}
+
+#[derive(Clone, Debug)]
 pub struct NormalFn {
-    pattern: PatternFn,
-    modifiers: PatternModifiers,
-    /// Pattern space → world; `None` for the identity.
-    transform: Option<Transform>,
+    lookup: Lookup,
+    /// The AST pattern, for the normal-only perturbations.
+    pattern: Pattern,
+    /// Single precision, as POV-Ray keeps it.
     amount: f64,
     /// `accuracy`: the size of the sampling tetrahedron.
     delta: f64,
+    map: Map,
 }
 
 impl NormalFn {
-    /// `None` (with a warning) for patterns the renderer cannot evaluate.
-    pub fn compile(n: &ast::Normal, warnings: &mut Vec<Diagnostic>) -> Option<NormalFn> {
+    /// `None` for a normal without a pattern, and (with a warning) for patterns the
+    /// renderer cannot evaluate.
+    pub fn compile(
+        n: &ast::Normal,
+        noise: &Arc<NoiseContext>,
+        warnings: &mut Vec<Diagnostic>,
+    ) -> Option<NormalFn> {
         if let Pattern::Solid(_) = n.pattern {
             return None;
         }
-        let Some(pattern) = PatternFn::of(&n.pattern) else {
-            warnings.push(Diagnostic::warning(
-                format!(
-                    "normal '{}' is not supported by the renderer; ignored",
-                    patterns::keyword(&n.pattern)
-                ),
+        let Some(lookup) = Lookup::new(&n.pattern, &n.modifiers, &n.transform, noise, warnings)
+        else {
+            warnings.push(unsupported::warning(
+                Feature::NormalPattern(&patterns::keyword(&n.pattern)),
                 patterns::span(&n.pattern),
             ));
             return None;
         };
-        if !matches!(n.map, NormalMap::None) {
-            warnings.push(Diagnostic::warning(
-                "normal_map and slope_map are not supported by the renderer; ignored",
-                patterns::span(&n.pattern),
-            ));
-        }
-        if n.modifiers.turbulence.is_some() {
-            warnings.push(Diagnostic::warning(
-                "turbulence is not supported by the renderer; ignored",
-                None,
-            ));
-        }
+        let map = match &n.map {
+            NormalMap::None => Map::None,
+            NormalMap::Slopes(s) => Map::Slopes(s.clone()),
+            NormalMap::Normals(entries) => Map::Normals(
+                entries
+                    .iter()
+                    .map(|(v, sub)| (single(*v), NormalFn::compile(sub, noise, warnings)))
+                    .collect(),
+            ),
+        };
+        let accuracy = if n.accuracy > 0.0 { n.accuracy } else { DELTA };
         Some(NormalFn {
-            pattern,
-            modifiers: n.modifiers.clone(),
-            transform: (!n.transform.is_identity()).then_some(n.transform),
-            amount: n.amount,
-            delta: if n.accuracy > 0.0 { n.accuracy } else { DELTA },
+            lookup,
+            pattern: n.pattern.clone(),
+            amount: single(n.amount),
+            delta: single(accuracy),
+            map,
         })
     }
 
-    /// The perturbed unit normal at world point `p` for unit normal `n`.
+    /// The perturbed unit normal at texture-space point `p` for unit normal `n`.
     pub fn perturb(&self, n: Vec3, p: Vec3) -> Vec3 {
-        let (mut np, q) = match &self.transform {
-            Some(t) => (t.inverse().normal(n).normalize(), t.inv_point(p)),
-            None => (n, p),
+        let q = self.lookup.point(p);
+        let mut nt = n.normalize();
+        for t in self.lookup.inverse_transforms() {
+            nt = t.normal(nt);
+        }
+        let np = self.perturb_pattern_space(nt.normalize(), q);
+        self.unwarp(np)
+    }
+
+    /// Pattern space → texture space, normalised (`UnWarp_Normal`).
+    fn unwarp(&self, n: Vec3) -> Vec3 {
+        let mut nw = n.normalize();
+        for t in self.lookup.inverse_transforms().rev() {
+            nw = t.inverse().normal(nw);
+        }
+        nw.normalize()
+    }
+
+    fn perturb_pattern_space(&self, n: Vec3, q: Vec3) -> Vec3 {
+        if let Map::Normals(entries) = &self.map {
+            if let PatternFn::Average = self.lookup.pattern {
+                // Do_Average_Normals: the weighted mean of each entry's perturbed normal.
+                let weights = patterns::average_weights(entries.iter().map(|(v, _)| *v));
+                return weights.zip(entries).fold(Vec3::ZERO, |acc, (w, (_, e))| {
+                    acc + e.as_ref().map_or(n, |f| f.perturb(n, q)) * w
+                });
+            }
+            return self.blend_normals(entries, n, q);
+        }
+        let special = noise_normals::perturb(
+            &self.pattern,
+            q,
+            n,
+            self.amount,
+            &self.lookup.modifiers,
+            self.lookup.noise(),
+        );
+        if let Some(v) = special {
+            return v;
+        }
+        let slopes = match &self.map {
+            Map::Slopes(s) => &s[..],
+            _ => &[],
         };
         // POV-Ray's fudge factor, compensated for a non-default accuracy.
         let scale = self.amount * -5.0 * DELTA / self.delta;
+        let mut np = n;
         for v in PYRAMID {
-            np += v * (self.pattern.value(q + v * self.delta, &self.modifiers) * scale);
+            let value = self.lookup.value(q + v * self.delta);
+            np += v * (noise_normals::slope_map(value, slopes) * scale);
         }
-        let nw = match &self.transform {
-            Some(t) => t.normal(np.normalize()),
-            None => np,
+        np
+    }
+
+    /// `normal_map`: the two entries around the pattern value each perturb the normal
+    /// (at the warped point), and the results are blended linearly.
+    fn blend_normals(&self, entries: &[(f64, Option<NormalFn>)], n: Vec3, q: Vec3) -> Vec3 {
+        let sub = |e: &Option<NormalFn>| e.as_ref().map_or(n, |f| f.perturb(n, q));
+        let Some(last) = entries.len().checked_sub(1) else {
+            return n;
         };
-        nw.normalize()
+        let v = self.lookup.value(q);
+        let i = if v >= entries[last].0 {
+            last
+        } else {
+            entries.iter().position(|(ev, _)| *ev >= v).unwrap_or(last)
+        };
+        let (cv, ce) = &entries[i];
+        if i == 0 || *cv == v || v >= entries[last].0 {
+            return sub(ce);
+        }
+        let (pv, pe) = &entries[i - 1];
+        let f = (v - pv) / (cv - pv);
+        sub(pe) * (1.0 - f) + sub(ce) * f
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::Transform;
+    use lang::ast::PatternModifiers;
 
     fn normal(pattern: Pattern, amount: f64) -> NormalFn {
         let n = ast::Normal {
@@ -97,7 +179,8 @@ mod tests {
             transform: Transform::IDENTITY,
             ..Default::default()
         };
-        NormalFn::compile(&n, &mut Vec::new()).unwrap()
+        let noise = Arc::new(NoiseContext::new(2, 10));
+        NormalFn::compile(&n, &noise, &mut Vec::new()).unwrap()
     }
 
     #[test]
@@ -116,10 +199,17 @@ mod tests {
     }
 
     #[test]
+    fn bumps_perturb_and_stay_unit() {
+        let f = normal(Pattern::Bumps, 0.5);
+        let n = f.perturb(Vec3::Y, Vec3::new(0.3, 0.2, 0.7));
+        assert!((n - Vec3::Y).length() > 1e-3 && (n.length() - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
     fn unsupported_patterns_warn() {
         let n = ast::Normal {
             pattern: Pattern::Unsupported {
-                keyword: "bumps".into(),
+                keyword: "image_pattern".into(),
                 span: None,
             },
             amount: 0.5,
@@ -128,7 +218,8 @@ mod tests {
             ..Default::default()
         };
         let mut w = Vec::new();
-        assert!(NormalFn::compile(&n, &mut w).is_none());
-        assert!(w[0].message.contains("bumps"));
+        let noise = Arc::new(NoiseContext::new(2, 10));
+        assert!(NormalFn::compile(&n, &noise, &mut w).is_none());
+        assert!(w[0].message.contains("image_pattern"));
     }
 }

@@ -1,11 +1,16 @@
 //! Pattern functions (§8.3, §8.5): a point in pattern space → a raw value, plus the
 //! shared frequency/phase/wave pipeline. Discrete patterns return cell indices.
 
-use crate::math::Vec3;
-use lang::ast::{Pattern, PatternModifiers, Wave};
+use crate::math::{Transform, Vec3};
+use crate::noise_patterns::{self, NoiseContext};
+use crate::pigment::Pigment;
+use crate::{fractal_patterns, noise_normals, warp};
+use lang::ast::{Fractal, Pattern, PatternModifiers, Warp, Wave};
+use lang::diag::Diagnostic;
+use std::sync::Arc;
 
 /// A pattern the renderer can evaluate.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub enum PatternFn {
     Checker,
     Hexagon,
@@ -24,15 +29,19 @@ pub enum PatternFn {
     Onion,
     Radial,
     Leopard,
-    /// Without turbulence (which needs POV-Ray's noise).
-    Wood,
-    Marble,
-    Spiral1 {
-        arms: f64,
+    Quilted {
+        control0: f64,
+        control1: f64,
     },
-    Spiral2 {
-        arms: f64,
-    },
+    /// `pigment_pattern`: the grey value of a pigment.
+    PigmentPattern(Box<Pigment>),
+    /// `average`: no value of its own; its users average their map entries.
+    Average,
+    /// `mandel`, `julia` and `magnet` (`fractal_patterns`).
+    Fractal(Fractal),
+    /// The noise and random-cell patterns of `noise_patterns` (bozo, granite, wood,
+    /// marble, spirals, crackle, ripples …), kept as the AST has them.
+    Noise(Pattern),
 }
 
 impl PatternFn {
@@ -58,10 +67,29 @@ impl PatternFn {
             Pattern::Onion => PatternFn::Onion,
             Pattern::Radial => PatternFn::Radial,
             Pattern::Leopard => PatternFn::Leopard,
-            Pattern::Wood => PatternFn::Wood,
-            Pattern::Marble => PatternFn::Marble,
-            Pattern::Spiral1 { arms } => PatternFn::Spiral1 { arms: *arms as f64 },
-            Pattern::Spiral2 { arms } => PatternFn::Spiral2 { arms: *arms as f64 },
+            Pattern::Quilted { control0, control1 } => PatternFn::Quilted {
+                control0: single(*control0),
+                control1: single(*control1),
+            },
+            Pattern::Fractal(f) => PatternFn::Fractal(*f),
+            Pattern::Average => PatternFn::Average,
+            Pattern::Bozo
+            | Pattern::Spotted
+            | Pattern::Bumps
+            | Pattern::Dents
+            | Pattern::Granite
+            | Pattern::Wrinkles
+            | Pattern::Agate { .. }
+            | Pattern::Marble
+            | Pattern::Wood
+            | Pattern::Spiral1 { .. }
+            | Pattern::Spiral2 { .. }
+            | Pattern::Cells
+            | Pattern::Crackle(_)
+            | Pattern::Ripples
+            | Pattern::Waves
+            // Normal-only: its perturbation is in `noise_normals`; as a value it is 0.
+            | Pattern::Facets { .. } => PatternFn::Noise(p.clone()),
             // Solid colours, and the patterns the renderer does not evaluate yet.
             _ => return None,
         })
@@ -80,17 +108,23 @@ impl PatternFn {
         )
     }
 
+    /// Whether the pattern applies the classic turbulence itself (marble, wood, …), so
+    /// the lookup point must not be displaced by it first.
+    fn handles_turbulence(&self) -> bool {
+        matches!(self, PatternFn::Noise(p) if noise_patterns::handles_turbulence(p))
+    }
+
     /// The pattern value at pattern-space point `q` (Evaluate_TPat): discrete patterns
     /// give their cell index as is; continuous ones go through frequency, phase and wave.
-    pub fn value(&self, q: Vec3, m: &PatternModifiers) -> f64 {
-        let raw = match *self {
+    pub fn value(&self, q: Vec3, m: &PatternModifiers, ctx: &NoiseContext) -> f64 {
+        let raw = match self {
             PatternFn::Checker => return checker(q),
             PatternFn::Hexagon => return hexagon(q),
-            PatternFn::Brick { size, mortar } => return brick(q, size, mortar),
+            PatternFn::Brick { size, mortar } => return brick(q, *size, *mortar),
             PatternFn::Square => return square(q),
             PatternFn::Triangular => return triangular(q),
             PatternFn::Cubic => return cubic(q),
-            PatternFn::Gradient(axis) => gradient(q, axis),
+            PatternFn::Gradient(axis) => gradient(q, *axis),
             PatternFn::Planar => clip_density(q.y.abs()),
             PatternFn::Spherical => clip_density(q.length()),
             PatternFn::Cylindrical => clip_density((q.x * q.x + q.z * q.z).sqrt()),
@@ -101,16 +135,116 @@ impl PatternFn {
                 let s = (q.x.sin() + q.y.sin() + q.z.sin()) / 3.0;
                 s * s
             }
-            PatternFn::Wood => (q.x * q.x + q.y * q.y).sqrt(),
-            PatternFn::Marble => q.x,
-            PatternFn::Spiral1 { arms } => q.z + spiral(q, arms),
-            PatternFn::Spiral2 { arms } => {
-                let rad = (q.x * q.x + q.y * q.y).sqrt();
-                triangle_wave(rad) + triangle_wave(q.z + spiral(q, arms))
+            PatternFn::Quilted { control0, control1 } => quilted(q, *control0, *control1),
+            PatternFn::Average => 0.0,
+            PatternFn::PigmentPattern(pg) => {
+                let c = pg.eval(q);
+                0.297 * c.r + 0.589 * c.g + 0.114 * c.b
             }
+            PatternFn::Fractal(f) => fractal_patterns::value(f, q),
+            PatternFn::Noise(p) => noise_patterns::value(p, q, m, ctx).unwrap_or(0.0),
         };
         shape(raw, m.frequency, m.phase, m.wave)
     }
+}
+
+/// A pattern with where it is looked up: the inverse of its transform, then its warps
+/// and turbulence (Warp_EPoint), shared by pigments, normals and patterned textures.
+#[derive(Clone, Debug)]
+pub struct Lookup {
+    pub pattern: PatternFn,
+    pub modifiers: PatternModifiers,
+    /// Texture space → pattern space; `None` for the identity.
+    inverse: Option<Transform>,
+    noise: Arc<NoiseContext>,
+}
+
+impl Lookup {
+    /// `None` for solid colours and patterns the renderer cannot evaluate (the caller
+    /// words that warning); limits the renderer imposes add theirs to `warnings`.
+    pub fn new(
+        pattern: &Pattern,
+        modifiers: &PatternModifiers,
+        transform: &Transform,
+        noise: &Arc<NoiseContext>,
+        warnings: &mut Vec<Diagnostic>,
+    ) -> Option<Lookup> {
+        if let Pattern::Fractal(f) = pattern {
+            if f.iterations > fractal_patterns::MAX_ITERATIONS {
+                warnings.push(Diagnostic::warning(
+                    format!(
+                        "{} iterations are limited to {} by the renderer",
+                        f.kind.keyword(),
+                        fractal_patterns::MAX_ITERATIONS
+                    ),
+                    None,
+                ));
+            }
+        }
+        let pattern = match pattern {
+            Pattern::PigmentPattern(pg) => {
+                PatternFn::PigmentPattern(Box::new(Pigment::compile(pg, noise, warnings)))
+            }
+            _ => PatternFn::of(pattern)?,
+        };
+        Some(Lookup {
+            pattern,
+            modifiers: modifiers.clone(),
+            inverse: (!transform.is_identity()).then(|| transform.inverse()),
+            noise: Arc::clone(noise),
+        })
+    }
+
+    /// The warped pattern-space point for texture-space point `p`.
+    pub fn point(&self, p: Vec3) -> Vec3 {
+        let q = self.inverse.as_ref().map_or(p, |t| t.point(p));
+        if self.modifiers.warps.is_empty() && self.modifiers.turbulence.is_none() {
+            return q;
+        }
+        warp::pattern_point(q, &self.modifiers, self.pattern.handles_turbulence())
+    }
+
+    /// The pattern value at an already warped point.
+    pub fn value(&self, q: Vec3) -> f64 {
+        self.pattern.value(q, &self.modifiers, &self.noise)
+    }
+
+    pub fn noise(&self) -> &NoiseContext {
+        &self.noise
+    }
+
+    /// The pattern's own transforms (texture → pattern space), for normals: the warps'
+    /// transforms in written order, then the final one. POV-Ray's `Warp_Normal` walks
+    /// them in that order.
+    pub fn inverse_transforms(&self) -> impl DoubleEndedIterator<Item = Transform> + '_ {
+        let between = self.modifiers.warps.iter().filter_map(|w| match w {
+            Warp::Transform(t) => Some(t.inverse()),
+            _ => None,
+        });
+        between.chain(self.inverse)
+    }
+}
+
+/// The weights of an `average` map: each entry value over their single-precision sum
+/// (POV-Ray sums them in single precision); all 0 when they sum to 0.
+pub fn average_weights(values: impl Iterator<Item = f64> + Clone) -> impl Iterator<Item = f64> {
+    let total = values.clone().fold(0.0f32, |t, v| t + v as f32) as f64;
+    values.map(move |v| if total == 0.0 { 0.0 } else { v / total })
+}
+
+/// POV-Ray keeps many pattern parameters in single precision (`SNGL`): frequency, phase,
+/// poly_wave exponent, quilted controls, agate_turb, omega, lambda, a normal's amount and
+/// accuracy, and blend-map values. Rounding to it is needed for exact results.
+pub fn single(v: f64) -> f64 {
+    v as f32 as f64
+}
+
+/// `quilted` in a pigment: the cushion-scaled offset from the cell centre, averaged.
+fn quilted(q: Vec3, c0: f64, c1: f64) -> f64 {
+    let cell = |v: f64| v - v.floor() - 0.5;
+    let d = Vec3::new(cell(q.x), cell(q.y), cell(q.z));
+    let d = d * noise_normals::quilt_cubic(d.length(), c0, c1);
+    (d.x.abs() + d.y.abs() + d.z.abs()) / 3.0
 }
 
 /// POV-Ray's `EPSILON`, added before `floor` so boundary points belong to the upper cell.
@@ -255,29 +389,6 @@ fn radial(q: Vec3) -> f64 {
     }
 }
 
-/// The radius plus the arms' share of the angle around z (spiral1 / spiral2).
-fn spiral(q: Vec3, arms: f64) -> f64 {
-    use std::f64::consts::{FRAC_PI_2, TAU};
-    let rad = (q.x * q.x + q.y * q.y).sqrt();
-    let phi = if rad == 0.0 {
-        0.0
-    } else if q.x < 0.0 {
-        3.0 * FRAC_PI_2 - (q.y / rad).asin()
-    } else {
-        FRAC_PI_2 + (q.y / rad).asin()
-    };
-    rad + arms * phi / TAU
-}
-
-fn triangle_wave(v: f64) -> f64 {
-    let f = v - v.floor();
-    if f < 0.5 {
-        2.0 * f
-    } else {
-        2.0 * (1.0 - f)
-    }
-}
-
 /// `square`: four colours on unit squares of the XZ plane.
 fn square(q: Vec3) -> f64 {
     let odd_x = q.x.floor() as i64 & 1 == 1;
@@ -345,6 +456,7 @@ fn cubic(q: Vec3) -> f64 {
 
 /// Frequency, phase and wave shaping of a continuous pattern value (Evaluate_TPat).
 pub fn shape(value: f64, frequency: f64, phase: f64, wave: Wave) -> f64 {
+    let (frequency, phase) = (single(frequency), single(phase));
     let mut v = value;
     if frequency != 0.0 {
         v = (v * frequency + phase) % 1.00001;
@@ -352,23 +464,13 @@ pub fn shape(value: f64, frequency: f64, phase: f64, wave: Wave) -> f64 {
     if v < 0.0 {
         v -= v.floor();
     }
-    let fr = v - v.floor();
     match wave {
         Wave::Ramp => v,
-        Wave::Sine => (1.0 + (std::f64::consts::TAU * fr).sin()) * 0.5,
-        Wave::Triangle => {
-            if fr < 0.5 {
-                2.0 * fr
-            } else {
-                2.0 * (1.0 - fr)
-            }
-        }
-        Wave::Scallop => {
-            let h = v * 0.5;
-            (std::f64::consts::TAU * (h - h.floor())).sin().abs()
-        }
+        Wave::Sine => (1.0 + noise_patterns::cycloidal(v)) * 0.5,
+        Wave::Triangle => noise_patterns::triangle_wave(v),
+        Wave::Scallop => noise_patterns::cycloidal(v * 0.5).abs(),
         Wave::Cubic => v * v * (3.0 - 2.0 * v),
-        Wave::Poly(e) => v.powf(e),
+        Wave::Poly(e) => v.powf(single(e)),
     }
 }
 
@@ -379,7 +481,8 @@ mod tests {
     #[test]
     fn simple_continuous_patterns() {
         let m = PatternModifiers::default();
-        let v = |f: PatternFn, p: Vec3| f.value(p, &m);
+        let ctx = NoiseContext::new(2, 10);
+        let v = |f: PatternFn, p: Vec3| f.value(p, &m, &ctx);
         assert!((v(PatternFn::Spherical, Vec3::new(0.0, 0.25, 0.0)) - 0.75).abs() < 1e-12);
         assert_eq!(v(PatternFn::Boxed, Vec3::splat(2.0)), 0.0);
         assert!((v(PatternFn::Radial, Vec3::new(0.0, 0.0, -1.0)) - 0.25).abs() < 1e-4);
@@ -404,6 +507,16 @@ mod tests {
         assert_eq!(count(triangular, 6), 6);
         assert_eq!(cubic(Vec3::X), 0.0);
         assert_eq!(cubic(-Vec3::Z), 5.0);
+    }
+
+    #[test]
+    fn shaping_uses_single_precision_frequency_and_phase() {
+        let v = shape(0.5, 0.1, 0.3, Wave::Ramp);
+        let want = 0.5 * (0.1f32 as f64) + (0.3f32 as f64);
+        assert_eq!(v, want);
+        assert_ne!(v, 0.5 * 0.1 + 0.3);
+        let poly = shape(0.5, 1.0, 0.0, Wave::Poly(1.1));
+        assert_eq!(poly, 0.5f64.powf(1.1f32 as f64));
     }
 
     #[test]

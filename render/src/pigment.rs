@@ -3,15 +3,18 @@
 //! POV-Ray's default colours); continuous ones go through the pattern pipeline and the
 //! colour map (§8.4).
 
-use crate::math::{Transform, Vec3};
-use crate::patterns::{self, PatternFn};
-use lang::ast::{self, Colour, Pattern, PatternModifiers, PigmentEntry};
+use crate::math::Vec3;
+use crate::noise_patterns::NoiseContext;
+use crate::patterns::{self, Lookup, PatternFn};
+use crate::unsupported::{self, Feature};
+use lang::ast::{self, Colour, FractalKind, Pattern, PigmentEntry};
 use lang::diag::Diagnostic;
+use std::sync::Arc;
 
 #[derive(Clone, Debug)]
 enum Kind {
     Solid(Colour),
-    Pattern(PatternFn),
+    Pattern(Box<Lookup>),
     /// A pattern the renderer cannot evaluate: always its fallback colour.
     Fallback(Colour),
 }
@@ -35,9 +38,6 @@ impl Entry {
 #[derive(Clone, Debug)]
 pub struct Pigment {
     kind: Kind,
-    /// World → pattern space; `None` for the identity.
-    inverse: Option<Transform>,
-    modifiers: PatternModifiers,
     list: Vec<Entry>,
     /// Map values rounded to f32 as POV-Ray stores them.
     map: Vec<(f64, Entry)>,
@@ -58,12 +58,15 @@ fn default_list(kind: &Kind) -> &'static [Colour] {
         Colour::rgb(0.0, 1.0, 1.0),
         Colour::rgb(1.0, 0.0, 1.0),
     ];
-    match kind {
-        Kind::Pattern(PatternFn::Checker) => &[BLUE, GREEN],
-        Kind::Pattern(PatternFn::Hexagon) => &[BLUE, GREEN, RED],
-        Kind::Pattern(PatternFn::Brick { .. }) => &[MORTAR, BRICK],
-        Kind::Pattern(PatternFn::Square) => &SIX[..4],
-        Kind::Pattern(PatternFn::Triangular | PatternFn::Cubic) => &SIX,
+    let Kind::Pattern(l) = kind else {
+        return &[];
+    };
+    match l.pattern {
+        PatternFn::Checker => &[BLUE, GREEN],
+        PatternFn::Hexagon => &[BLUE, GREEN, RED],
+        PatternFn::Brick { .. } => &[MORTAR, BRICK],
+        PatternFn::Square => &SIX[..4],
+        PatternFn::Triangular | PatternFn::Cubic => &SIX,
         _ => &[],
     }
 }
@@ -71,16 +74,43 @@ fn default_list(kind: &Kind) -> &'static [Colour] {
 /// Default colour maps of continuous patterns without one (pigment.cpp); others use
 /// black → white.
 fn default_map(kind: &Kind) -> Vec<(f64, Entry)> {
-    let entries: &[(f64, [f64; 3])] = match kind {
-        Kind::Pattern(PatternFn::Wood) => {
+    let pattern = match kind {
+        Kind::Pattern(l) => Some(&l.pattern),
+        _ => None,
+    };
+    let entries: &[(f64, [f64; 3])] = match pattern {
+        Some(PatternFn::Noise(Pattern::Wood)) => {
             &[(0.6, [0.666, 0.312, 0.2]), (0.6, [0.4, 0.1333, 0.066])]
         }
-        Kind::Pattern(PatternFn::Marble) => &[
+        Some(PatternFn::Noise(Pattern::Bozo)) => &[
+            (0.4, [1.0, 1.0, 1.0]),
+            (0.4, [0.0, 1.0, 0.0]),
+            (0.6, [0.0, 1.0, 0.0]),
+            (0.6, [0.0, 0.0, 1.0]),
+            (0.8, [0.0, 0.0, 1.0]),
+            (0.8, [1.0, 0.0, 0.0]),
+        ],
+        Some(PatternFn::Noise(Pattern::Agate { .. })) => &[
+            (0.0, [1.0, 1.0, 1.0]),
+            (0.5, [0.95, 0.75, 0.5]),
+            (0.5, [0.9, 0.7, 0.5]),
+            (0.6, [0.9, 0.7, 0.4]),
+            (0.6, [1.0, 0.7, 0.4]),
+            (1.0, [0.6, 0.3, 0.0]),
+        ],
+        Some(PatternFn::Noise(Pattern::Marble)) => &[
             (0.0, [0.9, 0.8, 0.8]),
             (0.9, [0.9, 0.08, 0.08]),
             (0.9, [0.0, 0.0, 0.0]),
         ],
-        Kind::Pattern(PatternFn::Radial) => &[
+        Some(PatternFn::Fractal(f)) if f.kind == FractalKind::Mandel && f.exponent == 2 => &[
+            (0.001, [0.0, 0.0, 0.0]),
+            (0.001, [0.0, 1.0, 1.0]),
+            (0.012, [1.0, 1.0, 0.0]),
+            (0.015, [1.0, 0.0, 1.0]),
+            (0.1, [0.0, 1.0, 1.0]),
+        ],
+        Some(PatternFn::Radial) => &[
             (0.0, [0.0, 1.0, 1.0]),
             (0.333, [1.0, 1.0, 0.0]),
             (0.666, [1.0, 0.0, 1.0]),
@@ -90,68 +120,66 @@ fn default_map(kind: &Kind) -> Vec<(f64, Entry)> {
     };
     entries
         .iter()
-        .map(|&(v, [r, g, b])| (v as f32 as f64, Entry::Colour(Colour::rgb(r, g, b))))
+        .map(|&(v, [r, g, b])| (patterns::single(v), Entry::Colour(Colour::rgb(r, g, b))))
         .collect()
 }
 
 impl Pigment {
-    /// Compiles `p`; unsupported patterns and turbulence add a warning to `warnings`.
-    pub fn compile(p: &ast::Pigment, warnings: &mut Vec<Diagnostic>) -> Pigment {
-        let list: Vec<Entry> = p.list.iter().map(|e| compile_entry(e, warnings)).collect();
+    /// Compiles `p`; unsupported patterns add a warning to `warnings`.
+    pub fn compile(
+        p: &ast::Pigment,
+        noise: &Arc<NoiseContext>,
+        warnings: &mut Vec<Diagnostic>,
+    ) -> Pigment {
+        let entry = |e: &PigmentEntry, w: &mut Vec<Diagnostic>| match e {
+            PigmentEntry::Colour(c) => Entry::Colour(*c),
+            PigmentEntry::Pigment(p) => Entry::Pigment(Box::new(Pigment::compile(p, noise, w))),
+        };
+        let list: Vec<Entry> = p.list.iter().map(|e| entry(e, warnings)).collect();
         let map: Vec<(f64, Entry)> = p
             .map
             .iter()
-            .map(|(v, e)| (*v as f32 as f64, compile_entry(e, warnings)))
+            .map(|(v, e)| (patterns::single(*v), entry(e, warnings)))
             .collect();
-        let kind = match (&p.pattern, PatternFn::of(&p.pattern)) {
+        let lookup = Lookup::new(&p.pattern, &p.modifiers, &p.transform, noise, warnings);
+        let kind = match (&p.pattern, lookup) {
             (Pattern::Solid(c), _) => Kind::Solid(*c),
-            (_, Some(f)) => Kind::Pattern(f),
+            (_, Some(l)) => Kind::Pattern(Box::new(l)),
             (pattern, None) => {
-                warnings.push(Diagnostic::warning(
-                    format!(
-                        "pattern '{}' is not supported by the renderer; using its first colour",
-                        patterns::keyword(pattern)
-                    ),
+                warnings.push(unsupported::warning(
+                    Feature::PigmentPattern(&patterns::keyword(pattern)),
                     patterns::span(pattern),
                 ));
                 let first = p.map.first().map(|(_, e)| e).or(p.list.first());
                 Kind::Fallback(first.map_or(Colour::BLACK, first_colour))
             }
         };
-        if p.modifiers.turbulence.is_some() && matches!(kind, Kind::Pattern(_)) {
-            warnings.push(Diagnostic::warning(
-                "turbulence is not supported by the renderer; ignored",
-                None,
-            ));
-        }
         let mut list = list;
         for (i, c) in default_list(&kind).iter().enumerate() {
             if list.len() <= i {
                 list.push(Entry::Colour(*c));
             }
         }
-        let map = if map.is_empty() {
+        let average = matches!(&kind, Kind::Pattern(l) if matches!(l.pattern, PatternFn::Average));
+        let map = if map.is_empty() && !average {
             default_map(&kind)
         } else {
             map
         };
-        Pigment {
-            kind,
-            inverse: (!p.transform.is_identity()).then(|| p.transform.inverse()),
-            modifiers: p.modifiers.clone(),
-            list,
-            map,
-        }
+        Pigment { kind, list, map }
     }
 
     /// The colour at world point `p`.
     pub fn eval(&self, p: Vec3) -> Colour {
         match &self.kind {
             Kind::Solid(c) | Kind::Fallback(c) => *c,
-            Kind::Pattern(f) => {
-                let q = self.inverse.as_ref().map_or(p, |t| t.point(p));
-                let v = f.value(q, &self.modifiers);
-                if f.is_discrete() {
+            Kind::Pattern(l) => {
+                let q = l.point(p);
+                if let PatternFn::Average = l.pattern {
+                    return self.average(q);
+                }
+                let v = l.value(q);
+                if l.pattern.is_discrete() {
                     self.pick(v, q)
                 } else {
                     self.blend(v, q)
@@ -163,6 +191,19 @@ impl Pigment {
     fn pick(&self, v: f64, q: Vec3) -> Colour {
         let i = (v as usize).min(self.list.len().saturating_sub(1));
         self.list.get(i).map_or(Colour::BLACK, |e| e.eval(q))
+    }
+
+    /// `average`: the weighted mean of the map's pigments (Do_Average_Pigments).
+    fn average(&self, q: Vec3) -> Colour {
+        let weights = patterns::average_weights(self.map.iter().map(|(v, _)| *v));
+        let mut sum = [0.0; 5];
+        for (w, (_, e)) in weights.zip(&self.map) {
+            let c = e.eval(q).to_array();
+            for i in 0..5 {
+                sum[i] += c[i] * w;
+            }
+        }
+        Colour::from_array(sum)
     }
 
     /// Colour-map lookup (Search_Blend_Map).
@@ -207,13 +248,6 @@ impl Pigment {
     }
 }
 
-fn compile_entry(e: &PigmentEntry, warnings: &mut Vec<Diagnostic>) -> Entry {
-    match e {
-        PigmentEntry::Colour(c) => Entry::Colour(*c),
-        PigmentEntry::Pigment(p) => Entry::Pigment(Box::new(Pigment::compile(p, warnings))),
-    }
-}
-
 fn first_colour(e: &PigmentEntry) -> Colour {
     match e {
         PigmentEntry::Colour(c) => *c,
@@ -238,6 +272,10 @@ fn lerp(a: Colour, b: Colour, f: f64) -> Colour {
 mod tests {
     use super::*;
 
+    fn noise() -> Arc<NoiseContext> {
+        Arc::new(NoiseContext::new(2, 10))
+    }
+
     fn compiled(pattern: Pattern, map: Vec<(f64, Colour)>) -> Pigment {
         let mut p = ast::Pigment::solid(Colour::BLACK);
         p.pattern = pattern;
@@ -245,7 +283,7 @@ mod tests {
             .into_iter()
             .map(|(v, c)| (v, PigmentEntry::Colour(c)))
             .collect();
-        Pigment::compile(&p, &mut Vec::new())
+        Pigment::compile(&p, &noise(), &mut Vec::new())
     }
 
     #[test]
@@ -275,6 +313,37 @@ mod tests {
     }
 
     #[test]
+    fn average_mixes_by_weight_and_pigment_pattern_uses_grey() {
+        let red = Colour::rgb(1.0, 0.0, 0.0);
+        let blue = Colour::rgb(0.0, 0.0, 1.0);
+        let avg = compiled(Pattern::Average, vec![(1.0, red), (3.0, blue)]);
+        assert_eq!(avg.eval(Vec3::ZERO), Colour::rgb(0.25, 0.0, 0.75));
+        let inner = ast::Pigment::solid(Colour::rgb(1.0, 1.0, 0.0));
+        let grey = compiled(
+            Pattern::PigmentPattern(Box::new(inner)),
+            vec![(0.0, Colour::BLACK), (1.0, Colour::WHITE)],
+        );
+        let c = grey.eval(Vec3::ZERO);
+        assert!((c.r - 0.886).abs() < 1e-6, "{c:?}");
+    }
+
+    #[test]
+    fn bozo_takes_its_own_default_map() {
+        let p = compiled(Pattern::Bozo, vec![]);
+        let colours: Vec<Colour> = (0..200)
+            .map(|i| p.eval(Vec3::new(i as f64 * 0.173, 0.31, i as f64 * 0.071)))
+            .collect();
+        // White below 0.4, then green and blue bands (red only above 0.8, which is rare).
+        for want in [
+            Colour::WHITE,
+            Colour::rgb(0.0, 1.0, 0.0),
+            Colour::rgb(0.0, 0.0, 1.0),
+        ] {
+            assert!(colours.contains(&want), "{want:?} missing");
+        }
+    }
+
+    #[test]
     fn unsupported_pattern_warns_and_uses_first_colour() {
         let mut p = ast::Pigment::solid(Colour::BLACK);
         p.pattern = Pattern::Unsupported {
@@ -283,7 +352,7 @@ mod tests {
         };
         p.map = vec![(0.0, PigmentEntry::Colour(Colour::rgb(0.2, 0.3, 0.4)))];
         let mut w = Vec::new();
-        let c = Pigment::compile(&p, &mut w);
+        let c = Pigment::compile(&p, &noise(), &mut w);
         assert_eq!(w.len(), 1);
         assert!(w[0].message.contains("bozo"));
         assert_eq!(c.eval(Vec3::ZERO), Colour::rgb(0.2, 0.3, 0.4));

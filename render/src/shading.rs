@@ -3,6 +3,7 @@
 //! transmitted ray (with interior fade) and the reflections of every layer.
 
 use crate::colour::Rgb;
+use crate::explain::TermKind;
 use crate::interior;
 use crate::lighting::Light;
 use crate::material::Layer;
@@ -34,7 +35,19 @@ struct Surface<'a> {
     /// Distance the ray travelled to get here (for interior fade).
     depth: f64,
     layers: &'a [Layer],
+    /// Where the layers' pigments and normals are looked up (the hit point, or for a
+    /// patterned texture the point its pattern warped).
+    tex_point: Vec3,
     ray: &'a Ray,
+}
+
+/// The layer being lit: its pigment colour, the attenuation `1 − f − t`, its index and
+/// the filter of the layers above (the last two only for `explain`).
+struct LitLayer {
+    colour: Rgb,
+    att: f64,
+    index: usize,
+    filter: Rgb,
 }
 
 /// What the layer loop leaves behind.
@@ -63,20 +76,47 @@ impl<'w> Tracer<'w> {
         if back {
             raw = -raw;
         }
-        let s = Surface {
-            point: hit.point,
-            raw,
-            double_illuminate: leaf.double_illuminate,
-            interior: leaf.interior,
-            depth: hit.t,
-            layers: self.world.materials[leaf.material as usize].layers(back),
-            ray,
+        let pieces = self.world.materials[leaf.material as usize].pieces(hit.point, back);
+        let mut total = TraceColour {
+            rgb: Rgb::BLACK,
+            t: 0.0,
         };
-        let pass = self.shade_layers(&s, st);
+        for piece in pieces.as_slice() {
+            let s = Surface {
+                point: hit.point,
+                raw,
+                double_illuminate: leaf.double_illuminate,
+                interior: leaf.interior,
+                depth: hit.t,
+                layers: piece.layers,
+                tex_point: piece.point,
+                ray,
+            };
+            if pieces.as_slice().len() == 1 {
+                return self.shade_surface(&s, ray, st);
+            }
+            // A blended patterned texture: the average of each texture's shaded colour.
+            let c = self.shade_surface(&s, ray, st);
+            total.rgb += c.rgb * piece.weight;
+            total.t += c.t * piece.weight;
+        }
+        total
+    }
+
+    /// One layer stack's colour at a hit: layers, transmitted ray and reflections.
+    fn shade_surface(&mut self, s: &Surface, ray: &Ray, st: &RayState) -> TraceColour {
+        if s.layers.is_empty() {
+            return TraceColour {
+                rgb: Rgb::BLACK,
+                t: 0.0,
+            };
+        }
+        let pass = self.shade_layers(s, st);
         let mut colour = pass.colour;
         let (mut t, mut tir) = (0.0, false);
         if pass.trans > self.world.settings.adc_bailout {
-            let (rgb, transmit, was_tir) = self.transmit(&s, &pass, st);
+            let (rgb, transmit, was_tir) = self.transmit(s, &pass, st);
+            self.note(|r| r.term(TermKind::Transmitted, rgb));
             colour += rgb;
             t = transmit;
             tir = was_tir;
@@ -95,11 +135,13 @@ impl<'w> Tracer<'w> {
                 weight: r.weight,
             };
             let rc = self.reflect(&b, ray, st);
-            colour += if r.inv_exponent != 1.0 {
+            let added = if r.inv_exponent != 1.0 {
                 r.reflec * rc.zip(Rgb::splat(r.inv_exponent), f64::powf)
             } else {
                 r.reflec * rc
             };
+            self.note(|n| n.term(TermKind::Reflected { layer: r.layer }, added));
+            colour += added;
         }
         TraceColour { rgb: colour, t }
     }
@@ -124,11 +166,11 @@ impl<'w> Tracer<'w> {
             let n = layer
                 .normal
                 .as_ref()
-                .map_or(s.raw, |nf| nf.perturb(s.raw, s.point));
+                .map_or(s.raw, |nf| nf.perturb(s.raw, s.tex_point));
             if k == 0 {
                 pass.top_normal = n;
             }
-            let c = layer.pigment.eval(s.point);
+            let c = layer.pigment.eval(s.tex_point);
             let f = &layer.finish;
             let ior = if f.reflection.fresnel {
                 self.relative_ior(st, s.interior)
@@ -156,10 +198,19 @@ impl<'w> Tracer<'w> {
                 1.0 - c.f - c.t
             };
             let crgb = Rgb::of(&c);
-            let mut tmp = crgb * Rgb::of(&f.ambient) * ambient_light * att
+            let glow = crgb * Rgb::of(&f.ambient) * ambient_light * att
                 + crgb * Rgb::of(&f.emission) * att;
+            let filter = pass.filter;
+            self.note(|r| r.term(TermKind::Ambient { layer: k }, glow * filter));
+            let mut tmp = glow;
             if f.diffuse != 0.0 || f.diffuse_back != 0.0 || f.specular != 0.0 || f.phong != 0.0 {
-                tmp += self.diffuse_lights(f, s, n, crgb, att, st);
+                let lit = LitLayer {
+                    colour: crgb,
+                    att,
+                    index: k,
+                    filter,
+                };
+                tmp += self.diffuse_lights(f, s, n, &lit, st);
             }
             pass.colour += tmp * pass.filter;
             pass.filter *= crgb * c.f + Rgb::splat(c.t);
@@ -221,13 +272,18 @@ impl<'w> Tracer<'w> {
         f: &Finish,
         s: &Surface,
         n: Vec3,
-        c: Rgb,
-        att: f64,
+        lit: &LitLayer,
         st: &RayState,
     ) -> Rgb {
         let mut total = Rgb::BLACK;
-        for light in self.lights() {
-            total += self.one_light(light, f, s, n, c, att, st);
+        for (i, light) in self.lights().iter().enumerate() {
+            let c = self.one_light(light, f, s, n, lit.colour, lit.att, st);
+            let kind = TermKind::Light {
+                layer: lit.index,
+                light: i,
+            };
+            self.note(|r| r.term(kind, c * lit.filter));
+            total += c;
         }
         total
     }

@@ -102,13 +102,19 @@ impl<'w> Tracer<'w> {
                 n = -n;
             }
             let int = &world.interiors[id as usize];
-            let mut tmp = Rgb::WHITE;
-            for layer in material.layers(back) {
-                let c = layer.pigment.eval(hit.point);
-                tmp *= Rgb::of(&c) * c.f + Rgb::splat(c.t);
-                if int.caustics != 0.0 {
-                    tmp = tmp * (1.0 + n.dot(ray.dir).abs().powf(int.caustics * 45.0));
+            // A blended patterned texture lets through the weighted mean of what each of
+            // its textures lets through.
+            let mut tmp = Rgb::BLACK;
+            for piece in material.pieces(hit.point, back).as_slice() {
+                let mut through = Rgb::WHITE;
+                for layer in piece.layers {
+                    let c = layer.pigment.eval(piece.point);
+                    through *= Rgb::of(&c) * c.f + Rgb::splat(c.t);
+                    if int.caustics != 0.0 {
+                        through = through * (1.0 + n.dot(ray.dir).abs().powf(int.caustics * 45.0));
+                    }
                 }
+                tmp += through * piece.weight;
             }
             if interiors.contains(id) {
                 tmp *= interior::fade(int, hit.t, true);

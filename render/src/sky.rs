@@ -4,10 +4,12 @@
 
 use crate::colour::Rgb;
 use crate::math::{Transform, Vec3};
+use crate::noise_patterns::NoiseContext;
 use crate::pigment::Pigment;
 use crate::trace::TraceColour;
 use lang::ast::{self, Colour};
 use lang::diag::Diagnostic;
+use std::sync::Arc;
 
 #[derive(Clone, Debug)]
 struct SkySphere {
@@ -27,6 +29,8 @@ pub struct Sky {
 
 impl Sky {
     pub fn new(scene: &ast::Scene, warnings: &mut Vec<Diagnostic>) -> Sky {
+        let g = &scene.global;
+        let noise = Arc::new(NoiseContext::new(g.noise_generator, g.number_of_waves));
         let sphere = scene
             .sky_sphere
             .as_ref()
@@ -36,7 +40,7 @@ impl Sky {
                     .pigments
                     .iter()
                     .rev()
-                    .map(|p| Pigment::compile(p, warnings))
+                    .map(|p| Pigment::compile(p, &noise, warnings))
                     .collect(),
                 emission: Rgb::of(&s.emission),
                 transform: (!s.transform.is_identity()).then_some(s.transform),

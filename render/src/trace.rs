@@ -3,6 +3,7 @@
 //! interior bookkeeping. Surface shading itself is in the `shading` module.
 
 use crate::colour::Rgb;
+use crate::explain::{Crossing, End, HitInfo, Recorder};
 use crate::interior::InteriorList;
 use crate::lighting::Light;
 use crate::math::{Ray, Vec3};
@@ -54,6 +55,8 @@ pub struct Tracer<'w> {
     pub(crate) scratch: Vec<Hit<'w>>,
     /// Area-light sample cache (§9.6), reused between shading points.
     pub(crate) area_cache: Vec<Option<Rgb>>,
+    /// Set only by `explain`: notes every ray of one pixel.
+    pub(crate) recorder: Option<Box<Recorder>>,
 }
 
 impl<'w> Tracer<'w> {
@@ -63,6 +66,7 @@ impl<'w> Tracer<'w> {
             stats: Stats::default(),
             scratch: Vec::new(),
             area_cache: Vec::new(),
+            recorder: None,
         }
     }
 
@@ -93,10 +97,33 @@ impl<'w> Tracer<'w> {
         kind: RayKind,
         continued: bool,
     ) -> TraceColour {
+        if let Some(r) = self.recorder.as_mut() {
+            r.begin(kind, ray, st);
+        }
+        let c = self.trace_ray(ray, st, kind, continued);
+        if let Some(r) = self.recorder.as_mut() {
+            r.end(c);
+        }
+        c
+    }
+
+    fn trace_ray(
+        &mut self,
+        ray: &Ray,
+        st: &RayState,
+        kind: RayKind,
+        continued: bool,
+    ) -> TraceColour {
         self.stats.count_ray(kind);
         let s = &self.world.settings;
         if st.level >= s.max_trace_level || st.weight < s.adc_bailout {
             self.stats.bailouts += 1;
+            let why = if st.level >= s.max_trace_level {
+                End::MaxTraceLevel
+            } else {
+                End::AdcBailout
+            };
+            self.note(|r| r.stop(why));
             return TraceColour::default();
         }
         let world = self.world;
@@ -113,8 +140,22 @@ impl<'w> Tracer<'w> {
             ..*st
         };
         match hit {
-            Some(h) => self.shade(&h, ray, &inner),
-            None => world.sky.colour(ray.dir, st.alpha_bg),
+            Some(h) => {
+                self.note(|r| r.hit(HitInfo::of(&h, ray)));
+                self.shade(&h, ray, &inner)
+            }
+            None => {
+                self.note(|r| r.stop(End::Escaped));
+                world.sky.colour(ray.dir, st.alpha_bg)
+            }
+        }
+    }
+
+    /// Runs `f` on the `explain` recorder, if there is one.
+    #[inline]
+    pub(crate) fn note(&mut self, f: impl FnOnce(&mut Recorder)) {
+        if let Some(r) = self.recorder.as_mut() {
+            f(r);
         }
     }
 
@@ -161,30 +202,38 @@ impl<'w> Tracer<'w> {
         let ior_of = |id: u32| interiors[id as usize].ior;
         let own = ior_of(interior);
         let mut list = st.interiors;
-        let eta = match list.last() {
+        // (ior before, ior after, entering) as the ray crosses this surface.
+        let (from, to, entering) = match list.last() {
             None => {
                 list.push(interior);
-                1.0 / own
+                (1.0, own, true)
             }
             Some(last) if last == interior => {
                 list.remove(interior);
-                own / list.last().map_or(1.0, ior_of)
+                (own, list.last().map_or(1.0, ior_of), false)
             }
             Some(last) => {
                 if list.remove(interior) {
-                    1.0
+                    (1.0, 1.0, false)
                 } else {
                     list.push(interior);
-                    ior_of(last) / own
+                    (ior_of(last), own, true)
                 }
             }
         };
+        let eta = from / to;
         let child = RayState {
             weight: b.weight,
             interiors: list,
             ..*st
         };
+        let crossing = Crossing {
+            entering,
+            ior_from: from,
+            ior_to: to,
+        };
         if (eta - 1.0).abs() < EPSILON {
+            self.note(|r| r.crossing(crossing));
             let nray = Ray { origin: p, ..*ray };
             return (self.trace(&nray, &child, RayKind::Refracted, true), false);
         }
@@ -197,11 +246,13 @@ impl<'w> Tracer<'w> {
         };
         let k = 1.0 + eta * eta * (c * c - 1.0);
         if k < 0.0 {
+            self.note(|r| r.stop(End::TotalInternalReflection));
             let rgb = self.reflect(b, ray, st);
             return (TraceColour { rgb, t: 0.0 }, true);
         }
         let dir = ray.dir * eta + local * (eta * c - k.sqrt());
         let nray = Ray::new(p, dir);
+        self.note(|r| r.crossing(crossing));
         (self.trace(&nray, &child, RayKind::Refracted, false), false)
     }
 

@@ -2,23 +2,26 @@
 //! interiors, the lights, the camera, and a BVH over the bounded top-level objects.
 //! Building it is where unsupported features are found and reported, once each.
 
-use crate::accel::Bvh;
+use crate::accel::{Accel, AccelKind};
 use crate::camera::Camera;
 use crate::colour::Rgb;
 use crate::interior::InteriorList;
 use crate::lighting::Light;
 use crate::material::Material;
 use crate::math::{Aabb, Ray, Vec3};
+use crate::noise_patterns::NoiseContext;
 use crate::shapes::csg::{Csg, CsgKind};
 use crate::shapes::{boxes, cone, cylinder, disc, plane, sphere, torus, triangle};
 use crate::shapes::{Geometry, Hit, Leaf, Node};
 use crate::sky::Sky;
 use crate::stats::Stats;
 use crate::trace::MIN_ISECT_DEPTH;
+use crate::unsupported::{self, Feature};
 use lang::ast::{self, CsgOp, Interior, ObjectFlags, Scene, Shape};
 use lang::diag::Diagnostic;
 use lang::source::Span;
 use std::collections::HashSet;
+use std::sync::Arc;
 
 /// A top-level object with the visibility flags that select which rays see it.
 #[derive(Clone, Debug)]
@@ -71,8 +74,8 @@ pub struct Settings {
 #[derive(Debug)]
 pub struct World {
     pub objects: Vec<TopObject>,
-    bvh: Bvh,
-    /// Indices into `objects` of the objects the BVH does not hold.
+    accel: Accel,
+    /// Indices into `objects` of the objects the acceleration structure does not hold.
     unbounded: Vec<u32>,
     bvh_items: Vec<u32>,
     pub materials: Vec<Material>,
@@ -143,18 +146,34 @@ struct Builder {
     warnings: Warnings,
     /// Off for geometry-only builds (parse-time queries): every leaf gets material 0.
     shade: bool,
+    /// The scene's noise generator and wave sources, shared by every pattern.
+    noise: Arc<NoiseContext>,
 }
 
 impl World {
     pub fn build(scene: &Scene, width: u32, height: u32) -> (World, Vec<Diagnostic>) {
+        World::build_with(scene, width, height, AccelKind::default())
+    }
+
+    /// [`World::build`] with the given acceleration structure.
+    pub fn build_with(
+        scene: &Scene,
+        width: u32,
+        height: u32,
+        accel: AccelKind,
+    ) -> (World, Vec<Diagnostic>) {
         let mut b = Builder {
             materials: Vec::new(),
             interiors: vec![Interior::default()],
             warnings: Warnings::default(),
             shade: true,
+            noise: Arc::new(NoiseContext::new(
+                scene.global.noise_generator,
+                scene.global.number_of_waves,
+            )),
         };
         b.materials
-            .push(Material::compile(&[], None, &mut Vec::new()));
+            .push(Material::compile(&[], None, &b.noise, &mut Vec::new()));
         let mut cam_warnings = Vec::new();
         let camera = Camera::new(&scene.camera, width, height, &mut cam_warnings);
         b.warnings.absorb(cam_warnings, scene.camera.span);
@@ -188,7 +207,7 @@ impl World {
             .collect();
         let g = &scene.global;
         let world = World {
-            bvh: Bvh::build(&boxes),
+            accel: Accel::build(accel, &boxes),
             bvh_items: bounded,
             unbounded,
             objects,
@@ -251,7 +270,7 @@ impl World {
         for &i in &self.unbounded {
             limit = test(i, limit, &mut best);
         }
-        self.bvh.traverse(ray, limit, |item, lim| {
+        self.accel.traverse(ray, limit, |item, lim| {
             test(self.bvh_items[item as usize], lim, &mut best)
         });
         best
@@ -266,6 +285,7 @@ pub fn object_node(obj: &ast::Object) -> Option<Node> {
         interiors: vec![Interior::default()],
         warnings: Warnings::default(),
         shade: false,
+        noise: Arc::new(NoiseContext::new(2, 0)),
     };
     let root = Inherit {
         texture: &[],
@@ -297,10 +317,8 @@ fn containing(objects: &[TopObject], p: Vec3) -> impl Iterator<Item = u32> + '_ 
 impl Builder {
     fn light(&mut self, l: &ast::Light) -> Light {
         if l.area.as_ref().is_some_and(|a| a.jitter) {
-            self.warnings.add(Diagnostic::warning(
-                "area_light jitter is random in POV-Ray and is not reproduced; sampling without jitter",
-                l.span,
-            ));
+            self.warnings
+                .add(unsupported::warning(Feature::AreaLightJitter, l.span));
         }
         Light::new(l)
     }
@@ -319,10 +337,8 @@ impl Builder {
             }
             _ => {
                 if obj.interior.dispersion != 1.0 {
-                    self.warnings.add(Diagnostic::warning(
-                        "interior dispersion is not supported; ignored",
-                        obj.span,
-                    ));
+                    self.warnings
+                        .add(unsupported::warning(Feature::Dispersion, obj.span));
                 }
                 self.interiors.push(obj.interior);
                 self.interiors.len() as u32 - 1
@@ -346,7 +362,7 @@ impl Builder {
         };
         let inner = obj.interior_texture.as_deref().or(inh.interior_texture);
         let mut ws = Vec::new();
-        let m = Material::compile(texture, inner, &mut ws);
+        let m = Material::compile(texture, inner, &self.noise, &mut ws);
         // Texture warnings keep their own location (if the AST has one) rather than the
         // object's: a declared texture used by many objects is reported once.
         self.warnings.absorb(ws, None);
@@ -429,10 +445,8 @@ impl Builder {
                 return Some(self.finish_node(Node::Csg(Csg::new(kind, kids)), obj));
             }
             Shape::Unsupported { keyword } => {
-                self.warnings.add(Diagnostic::warning(
-                    format!("object '{keyword}' is not supported by the renderer; skipped"),
-                    obj.span,
-                ));
+                self.warnings
+                    .add(unsupported::warning(Feature::Object(keyword), obj.span));
                 return None;
             }
             // Moved to `Scene::lights` by the interpreter.
@@ -444,6 +458,7 @@ impl Builder {
         let transform = (!obj.transform.is_identity()).then_some(obj.transform);
         let mut leaf = Leaf::new(geom, transform, material, interior);
         leaf.double_illuminate = obj.flags.double_illuminate;
+        leaf.span = obj.span;
         Some(self.finish_node(Node::Leaf(Box::new(leaf)), obj))
     }
 

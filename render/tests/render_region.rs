@@ -158,7 +158,10 @@ fn check_cli(aa: &str) {
             stitched[a..b].copy_from_slice(&part[a..b]);
         }
     }
-    assert!(stitched == full, "stitched quarters differ from the full render ({aa})");
+    assert!(
+        stitched == full,
+        "stitched quarters differ from the full render ({aa})"
+    );
 }
 
 #[test]

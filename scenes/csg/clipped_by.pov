@@ -4,9 +4,9 @@
 // outside the clipping shape.  Unlike a difference, no new surface closes the
 // cut: the object becomes an open shell and you can look inside it.  Here a
 // sphere is clipped by a plane, leaving a bowl; its inside is shown in a
-// different colour with `interior_texture`.  A box is clipped by a sphere,
-// leaving only the rounded corner pieces -- look through the gaps at the
-// inside faces of the box.
+// different colour with `interior_texture`.  A box clipped by the outside
+// of a sphere (`inverse`) keeps only its edges and corners: every face gets
+// a round hole, and through the holes you see the inside faces of the box.
 
 #version 3.7;
 global_settings { assumed_gamma 1.0 }

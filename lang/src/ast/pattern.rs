@@ -2,7 +2,7 @@
 //! parameters of its kinds), and the modifiers every pattern shares: wave shaping,
 //! turbulence and warps (`PatternModifiers`).
 
-use super::Colour;
+use super::{Colour, Pigment};
 use crate::math::{Transform, Vec3};
 use crate::source::Span;
 
@@ -30,6 +30,9 @@ pub enum Pattern {
         turb_scale: f64,
     },
     Aoi,
+    /// `average`: the weighted mean of the map's pigments, normals or textures (weights
+    /// are the entry values).
+    Average,
     Boxed,
     Bozo,
     Bumps,
@@ -53,6 +56,8 @@ pub enum Pattern {
     Onion,
     /// `pavement` with its options as written (already range-reduced as POV-Ray does).
     Pavement(Pavement),
+    /// `pigment_pattern { PIGMENT }`: the grey value of the pigment's colour.
+    PigmentPattern(Box<Pigment>),
     Planar,
     /// `quilted [control0 F] [control1 F]` (both default 1).
     Quilted {
@@ -93,6 +98,7 @@ impl Pattern {
             Pattern::Unsupported { keyword, .. } => keyword,
             Pattern::Agate { .. } => "agate",
             Pattern::Aoi => "aoi",
+            Pattern::Average => "average",
             Pattern::Boxed => "boxed",
             Pattern::Bozo => "bozo",
             Pattern::Bumps => "bumps",
@@ -108,6 +114,7 @@ impl Pattern {
             Pattern::Marble => "marble",
             Pattern::Onion => "onion",
             Pattern::Pavement(_) => "pavement",
+            Pattern::PigmentPattern(_) => "pigment_pattern",
             Pattern::Planar => "planar",
             Pattern::Quilted { .. } => "quilted",
             Pattern::Radial => "radial",

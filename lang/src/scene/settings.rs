@@ -49,6 +49,10 @@ pub fn parse_global_settings(
             } else {
                 seen.gamma = true;
                 g.assumed_gamma = gamma;
+                // `srgb` colours after this point decode into this working gamma.
+                if let Some(v) = gamma {
+                    p.set_assumed_gamma(v);
+                }
             }
         } else {
             seen.noise_generator |= kw == "noise_generator";

@@ -87,6 +87,12 @@ impl Aabb {
     /// Whether the ray meets the box between `0` and `t_max`.
     #[inline]
     pub fn hit(&self, ray: &Ray, t_max: f64) -> bool {
+        self.span(ray, t_max).is_some()
+    }
+
+    /// The part `[t0, t1]` of `[0, t_max]` in which the ray is inside the box.
+    #[inline]
+    pub fn span(&self, ray: &Ray, t_max: f64) -> Option<(f64, f64)> {
         let mut t0 = 0.0f64;
         let mut t1 = t_max;
         for a in 0..3 {
@@ -96,7 +102,7 @@ impl Aabb {
             if near.is_nan() || far.is_nan() {
                 // Origin exactly on a slab plane with a parallel ray: inside that slab.
                 if ray.origin[a] < self.min[a] || ray.origin[a] > self.max[a] {
-                    return false;
+                    return None;
                 }
                 continue;
             }
@@ -106,10 +112,10 @@ impl Aabb {
             t0 = t0.max(near);
             t1 = t1.min(far);
             if t0 > t1 {
-                return false;
+                return None;
             }
         }
-        true
+        Some((t0, t1))
     }
 }
 

@@ -53,6 +53,21 @@ pub enum Geometry {
 }
 
 impl Geometry {
+    /// The SDL keyword of the shape.
+    pub fn keyword(&self) -> &'static str {
+        match self {
+            Geometry::Sphere(_) => "sphere",
+            Geometry::Plane(_) => "plane",
+            Geometry::Box(_) => "box",
+            Geometry::Cylinder(_) => "cylinder",
+            Geometry::Cone(_) => "cone",
+            Geometry::Torus(_) => "torus",
+            Geometry::Disc(_) => "disc",
+            Geometry::Triangle(_) => "triangle",
+            Geometry::SmoothTriangle(_) => "smooth_triangle",
+        }
+    }
+
     pub fn kind(&self) -> ShapeKind {
         match self {
             Geometry::Sphere(_) => ShapeKind::Sphere,

@@ -7,6 +7,7 @@ use super::csg::Csg;
 use super::{Geometry, LocalHits};
 use crate::math::{Aabb, Ray, Transform, Vec3};
 use crate::stats::Stats;
+use lang::source::Span;
 
 /// One surface crossing in world space.
 #[derive(Clone, Copy, Debug)]
@@ -32,6 +33,8 @@ pub struct Leaf {
     pub double_illuminate: bool,
     pub clip: Vec<Node>,
     pub bounds: Aabb,
+    /// Where the object was written (for `explain`).
+    pub span: Option<Span>,
 }
 
 #[derive(Clone, Debug)]
@@ -56,6 +59,7 @@ impl Leaf {
             double_illuminate: false,
             clip: Vec::new(),
             bounds,
+            span: None,
         }
     }
 

@@ -2,7 +2,7 @@
 //! `form`, a fractal's `exterior`, pavement's `number_of_sides`, …), with POV-Ray's checks
 //! of which option goes with which pattern (parstxtr.cpp `Parse_Pattern`).
 
-use super::super::tokens::comma;
+use super::super::tokens::{close, comma, open};
 use crate::ast::{Colour, Crackle, Fractal, FractalKind, Pattern, Pavement, Wave};
 use crate::math::Vec3;
 use crate::parser::{PResult, Parser};
@@ -10,14 +10,12 @@ use crate::source::Span;
 
 /// Patterns the grammar accepts but the AST does not model: kept as `Pattern::Unsupported`.
 pub(super) const UNSUPPORTED: &[&str] = &[
-    "average",
     "bump_map",
     "density_file",
     "function",
     "image_map",
     "image_pattern",
     "object",
-    "pigment_pattern",
     "slope",
     "uv_mapping",
 ];
@@ -124,6 +122,14 @@ pub(super) fn parse_pattern_keyword(
         }
         "mandel" | "julia" | "magnet" => Start::plain(Pattern::Fractal(parse_fractal(p, kw)?)),
         "tiling" => Start::plain(Pattern::Tiling(parse_tiling(p, span)?)),
+        "pigment_pattern" => {
+            // A fresh pigment (not the default one), as POV-Ray's Create_Pigment.
+            open(p, "pigment_pattern")?;
+            let base = crate::ast::Pigment::solid(Colour::BLACK);
+            let pigment = super::pigment::parse_pigment_body(p, base)?;
+            close(p, "pigment_pattern")?;
+            Start::plain(Pattern::PigmentPattern(Box::new(pigment)))
+        }
         _ => Start::plain(simple_pattern(kw).unwrap_or_else(|| Pattern::Unsupported {
             keyword: kw.to_string(),
             span: Some(span),
@@ -152,6 +158,7 @@ fn is_pattern_keyword(kw: &str) -> bool {
         "julia",
         "magnet",
         "tiling",
+        "pigment_pattern",
     ];
     WITH_ARGUMENTS.contains(&kw) || UNSUPPORTED.contains(&kw) || simple_pattern(kw).is_some()
 }
@@ -160,6 +167,7 @@ fn is_pattern_keyword(kw: &str) -> bool {
 fn simple_pattern(kw: &str) -> Option<Pattern> {
     Some(match kw {
         "aoi" => Pattern::Aoi,
+        "average" => Pattern::Average,
         "boxed" => Pattern::Boxed,
         "bozo" => Pattern::Bozo,
         "bumps" => Pattern::Bumps,

@@ -260,3 +260,30 @@ fn list_normals_become_an_indexed_normal_map() {
     assert!(matches!(&n.map, NormalMap::Normals(m) if m.len() == 3 && m[2].1.amount == 0.0));
     assert!(matches!(normal("checker 0.4").map, NormalMap::None));
 }
+
+#[test]
+fn default_bump_size_reaches_normal_map_entries() {
+    let src = "#default { normal { bump_size 1.5 } }
+        sphere { 0, 1 normal { gradient x normal_map { [0.3 marble] [0.7 bumps 0.2] } } }";
+    let s = super::super::test_scene(src);
+    let n = s.objects[0].texture[0].normal.clone().expect("a normal");
+    let NormalMap::Normals(entries) = &n.map else {
+        panic!("a normal map: {:?}", n.map);
+    };
+    assert_eq!(entries[0].1.amount, 1.5);
+    assert_eq!(entries[1].1.amount, 0.2);
+}
+
+#[test]
+fn average_and_pigment_pattern_are_typed() {
+    let p = pigment("average pigment_map { [1 rgb 1] [2 rgb 0] }");
+    assert!(matches!(p.pattern, Pattern::Average));
+    assert_eq!(p.map.len(), 2);
+    let p =
+        pigment("pigment_pattern { checker rgb 0.2 rgb 0.8 } color_map { [0 rgb 0] [1 rgb 1] }");
+    let Pattern::PigmentPattern(inner) = &p.pattern else {
+        panic!("{:?}", p.pattern);
+    };
+    assert!(matches!(inner.pattern, Pattern::Checker));
+    assert_eq!(inner.list.len(), 2);
+}

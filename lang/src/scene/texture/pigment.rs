@@ -90,8 +90,10 @@ impl Work {
             solid_here: false,
         }
     }
+    /// A normal without a pattern is kept (as `Pattern::Solid`, no perturbation) so that
+    /// `#default { normal { bump_size A } }` still hands its amount to later normals.
     fn into_normal(self) -> Option<Normal> {
-        let pattern = self.pattern?;
+        let pattern = self.pattern.unwrap_or(Pattern::Solid(Colour::BLACK));
         Some(Normal {
             pattern,
             amount: self.amount,
@@ -432,10 +434,8 @@ fn map_refused(w: &Work, kw: &str) -> Option<&'static str> {
         ) => true,
         Some(Pattern::Solid(_)) => w.solid_here,
         Some(Pattern::Facets { .. }) => kw == "normal_map",
-        Some(Pattern::Unsupported { keyword, .. }) => {
-            LISTED.contains(&keyword.as_str())
-                || (keyword == "average" && matches!(kw, "color_map" | "colour_map" | "slope_map"))
-        }
+        Some(Pattern::Average) => matches!(kw, "color_map" | "colour_map" | "slope_map"),
+        Some(Pattern::Unsupported { keyword, .. }) => LISTED.contains(&keyword.as_str()),
         _ => false,
     };
     listed.then_some(match kw {

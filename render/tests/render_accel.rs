@@ -1,0 +1,75 @@
+//! The acceleration structure only changes speed: every scene of `scenes/manifest.toml`
+//! renders to the same pixels with `--accel none`, `grid` and `bvh`.
+
+mod corpus_support;
+use corpus_support::{first_difference, manifest_scenes, parse_scene, pixels};
+use render::accel::AccelKind;
+use render::{render, RenderOptions};
+
+const W: u32 = 64;
+const H: u32 = 48;
+
+#[test]
+fn manifest_scenes_render_identically_with_every_accel() {
+    let mut failures = Vec::new();
+    for path in manifest_scenes() {
+        let scene = match parse_scene(&path, W, H) {
+            Ok(s) => s,
+            Err(e) => {
+                failures.push(e);
+                continue;
+            }
+        };
+        let run = |accel| {
+            let o = RenderOptions {
+                width: W,
+                height: H,
+                threads: 2,
+                accel,
+                ..RenderOptions::default()
+            };
+            pixels(&render(&scene, &o).image, W, H)
+        };
+        let bvh = run(AccelKind::Bvh);
+        for accel in [AccelKind::Grid, AccelKind::None] {
+            if let Some((x, y)) = first_difference(&bvh, &run(accel), W) {
+                let name = path.display();
+                failures.push(format!(
+                    "{name} ({accel:?}): pixel {x},{y} differs from bvh"
+                ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// A crowd of small spheres fills many grid cells and BVH levels.
+#[test]
+fn a_crowd_of_spheres_renders_identically_with_every_accel() {
+    let text = "#version 3.7;
+        camera { location <0, 30, -60> look_at <0, 0, 0> }
+        light_source { <20, 80, -40> rgb 1 }
+        plane { y, 0 pigment { rgb 0.8 } }
+        #declare R = seed(7);
+        #for (I, 0, 1999)
+          sphere { <rand(R)*80-40, rand(R)*4, rand(R)*80-40>, 0.3 + rand(R)*0.6
+                   pigment { rgb <rand(R), rand(R), rand(R)> } finish { reflection 0.2 } }
+        #end";
+    let opts = lang::ParseOptions::default();
+    let scene = lang::parse_str("crowd.pov", text, &opts)
+        .scene
+        .expect("parses");
+    let run = |accel| {
+        let o = RenderOptions {
+            width: W,
+            height: H,
+            threads: 2,
+            accel,
+            ..RenderOptions::default()
+        };
+        pixels(&render(&scene, &o).image, W, H)
+    };
+    let bvh = run(AccelKind::Bvh);
+    assert_eq!(first_difference(&bvh, &run(AccelKind::Grid), W), None);
+    assert_eq!(first_difference(&bvh, &run(AccelKind::None), W), None);
+}

@@ -1,0 +1,23 @@
+// normal_bumps.pov -- bumps: tilting the normal by noise
+//
+// A `normal` pattern changes the direction the surface seems to face without moving it,
+// so light and highlights show bumps that are not really there. `bumps` tilts the normal
+// by POV-Ray's vector noise; the number after it scales the effect.
+
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+
+camera { location <0, 0, -6> look_at <0, 0, 0> angle 52 right x*image_width/image_height }
+light_source { <-6, 8, -10> color rgb 1 }
+light_source { <6, 2, -8> color rgb 0.35 shadowless }
+
+// The wall: a box face seen head-on, filling the frame.
+box { <-5, -4, 1>, <5, 4, 2>
+  pigment { rgb <0.85, 0.8, 0.7> } normal { bumps 0.8 scale 0.3 } finish { phong 0.6 }
+  
+}
+// A sphere in front of it shows the same idea on a curved surface.
+sphere { <1.1, -0.3, -1>, 1.2
+  pigment { rgb <0.7, 0.8, 0.9> } normal { bumps 0.5 scale 0.15 } finish { phong 0.8 phong_size 60 }
+  
+}
