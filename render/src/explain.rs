@@ -100,11 +100,27 @@ pub enum TermKind {
     /// Ambient and emission of texture layer `layer` (0 = top).
     Ambient { layer: usize },
     /// Diffuse and highlights of light `light` (index in the scene) on layer `layer`.
-    Light { layer: usize, light: usize },
+    Light {
+        layer: usize,
+        light: usize,
+        outcome: LightOutcome,
+    },
     /// The transmitted (refracted or passed-through) child ray.
     Transmitted,
     /// The reflected child ray of layer `layer`.
     Reflected { layer: usize },
+}
+
+/// Whether a light reached the point, and if not why.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LightOutcome {
+    Lit,
+    /// The light gives nothing here (outside a spotlight's cone, faded out, black).
+    OutOfReach,
+    /// The surface faces away from the light (and has no `diffuse` back side).
+    FacingAway,
+    /// Objects between the point and the light block it completely.
+    Shadowed,
 }
 
 /// Why a ray's recursion ended.
@@ -313,7 +329,19 @@ impl Shown<'_> {
         for t in &n.terms {
             let what = match t.kind {
                 TermKind::Ambient { layer } => format!("ambient+emission (layer {layer})"),
-                TermKind::Light { layer, light } => format!("light {light} (layer {layer})"),
+                TermKind::Light {
+                    layer,
+                    light,
+                    outcome,
+                } => {
+                    let why = match outcome {
+                        LightOutcome::Lit => "lit",
+                        LightOutcome::OutOfReach => "out of its reach",
+                        LightOutcome::FacingAway => "surface faces away",
+                        LightOutcome::Shadowed => "in shadow",
+                    };
+                    format!("light {light} (layer {layer}, {why})")
+                }
                 TermKind::Transmitted => "transmitted".to_string(),
                 TermKind::Reflected { layer } => format!("reflected (layer {layer})"),
             };
@@ -410,6 +438,25 @@ mod tests {
         assert!(corner.hit.is_none());
         let text = explain(&s, &opts(), 20, 15).to_string();
         assert!(text.contains("hit sphere") && text.contains("entering: ior 1 -> 1.5"));
+    }
+
+    #[test]
+    fn a_shadowed_floor_says_so() {
+        let text = "#version 3.7; camera { location <0, 1, -4> look_at <0, 0, 0> }
+            light_source { <0, 10, 0> rgb 1 }
+            plane { y, -1 pigment { rgb 1 } } sphere { 0, 0.5 pigment { rgb 1 } }";
+        let s = scene(text);
+        // Straight below the centre of the image, past the ball, the floor is in its shadow.
+        let floor = |y| explain(&s, &opts(), 20, y).root.unwrap();
+        let outcome = |n: &RayNode| {
+            n.terms.iter().find_map(|t| match t.kind {
+                TermKind::Light { outcome, .. } => Some(outcome),
+                _ => None,
+            })
+        };
+        let shadowed = (16..30).any(|y| outcome(&floor(y)) == Some(LightOutcome::Shadowed));
+        assert!(shadowed, "no floor pixel in the ball's shadow");
+        assert_eq!(outcome(&floor(29)), Some(LightOutcome::Lit));
     }
 
     #[test]

@@ -9,9 +9,11 @@
 //!
 //! Pipeline: [`world`] builds [`shapes`] trees (with [`material`]s, [`pigment`]s,
 //! [`normal`]s), [`lighting`] and the [`camera`] from the AST and puts the top-level
-//! objects in an [`accel`] BVH; `raster` shoots primary rays in parallel; [`trace`]
-//! recurses (reflection, refraction, [`interior`] lists), `shading` and `shadow` light
-//! each hit; [`sky`] colours rays that escape.
+//! objects in an [`accel`] structure (BVH by default, or a uniform grid); `raster` shoots
+//! primary rays in parallel; [`trace`] recurses (reflection, refraction, [`interior`]
+//! lists), `shading` and `shadow` light each hit; [`sky`] colours rays that escape.
+//! Features it cannot render yet are warned about through [`unsupported`].
+//! [`explain::explain`] records the ray tree of one pixel.
 
 pub mod accel;
 pub mod camera;

@@ -9,7 +9,7 @@
 use crate::math::Vec3;
 use crate::noise_patterns::NoiseContext;
 use crate::normal::NormalFn;
-use crate::patterns::{self, Lookup, PatternFn};
+use crate::patterns::{self, BlendPick, Lookup, PatternFn};
 use crate::pigment::Pigment;
 use crate::unsupported::{self, Feature};
 use lang::ast::{self, Finish};
@@ -152,9 +152,6 @@ impl Node {
             }
             Node::Patterned(pt) => pt,
         };
-        let Some(last) = pt.entries.len().checked_sub(1) else {
-            return;
-        };
         let q = pt.lookup.point(p);
         if let PatternFn::Average = pt.lookup.pattern {
             let weights = patterns::average_weights(pt.entries.iter().map(|(v, _)| *v));
@@ -163,24 +160,14 @@ impl Node {
             }
             return;
         }
-        let v = pt.lookup.value(q);
-        // Search_Blend_Map, as for colour maps.
-        let i = if v >= pt.entries[last].0 {
-            last
-        } else {
-            pt.entries
-                .iter()
-                .position(|(ev, _)| *ev >= v)
-                .unwrap_or(last)
-        };
-        let (cv, cur) = &pt.entries[i];
-        if i == 0 || *cv == v || v >= pt.entries[last].0 {
-            return cur.resolve(q, weight, out);
+        match patterns::search_blend_map(&pt.entries, pt.lookup.value(q)) {
+            None => {}
+            Some(BlendPick::One(i)) => pt.entries[i].1.resolve(q, weight, out),
+            Some(BlendPick::Two { prev, cur, f }) => {
+                pt.entries[cur].1.resolve(q, weight * f, out);
+                pt.entries[prev].1.resolve(q, weight * (1.0 - f), out);
+            }
         }
-        let (pv, prev) = &pt.entries[i - 1];
-        let f = (v - pv) / (cv - pv);
-        cur.resolve(q, weight * f, out);
-        prev.resolve(q, weight * (1.0 - f), out);
     }
 }
 

@@ -10,7 +10,7 @@
 use crate::math::Vec3;
 use crate::noise_normals;
 use crate::noise_patterns::NoiseContext;
-use crate::patterns::{self, single, Lookup, PatternFn};
+use crate::patterns::{self, single, BlendPick, Lookup, PatternFn};
 use crate::unsupported::{self, Feature};
 use lang::ast::{self, NormalMap, Pattern};
 use lang::diag::Diagnostic;
@@ -145,23 +145,12 @@ impl NormalFn {
     /// `normal_map`: the two entries around the pattern value each perturb the normal
     /// (at the warped point), and the results are blended linearly.
     fn blend_normals(&self, entries: &[(f64, Option<NormalFn>)], n: Vec3, q: Vec3) -> Vec3 {
-        let sub = |e: &Option<NormalFn>| e.as_ref().map_or(n, |f| f.perturb(n, q));
-        let Some(last) = entries.len().checked_sub(1) else {
-            return n;
-        };
-        let v = self.lookup.value(q);
-        let i = if v >= entries[last].0 {
-            last
-        } else {
-            entries.iter().position(|(ev, _)| *ev >= v).unwrap_or(last)
-        };
-        let (cv, ce) = &entries[i];
-        if i == 0 || *cv == v || v >= entries[last].0 {
-            return sub(ce);
+        let sub = |i: usize| entries[i].1.as_ref().map_or(n, |f| f.perturb(n, q));
+        match patterns::search_blend_map(entries, self.lookup.value(q)) {
+            None => n,
+            Some(BlendPick::One(i)) => sub(i),
+            Some(BlendPick::Two { prev, cur, f }) => sub(prev) * (1.0 - f) + sub(cur) * f,
         }
-        let (pv, pe) = &entries[i - 1];
-        let f = (v - pv) / (cv - pv);
-        sub(pe) * (1.0 - f) + sub(ce) * f
     }
 }
 

@@ -225,6 +225,38 @@ impl Lookup {
     }
 }
 
+/// Where a value falls in a blend map (Search_Blend_Map): on one entry, or between two
+/// neighbours with `f` the weight of the upper one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum BlendPick {
+    One(usize),
+    Two { prev: usize, cur: usize, f: f64 },
+}
+
+/// Looks `v` up in `map` (sorted as written): at or above the last value the last entry,
+/// otherwise the first entry whose value is ≥ `v`, blended with its predecessor unless
+/// `v` hits it exactly. `None` for an empty map.
+pub fn search_blend_map<T>(map: &[(f64, T)], v: f64) -> Option<BlendPick> {
+    let last = map.len().checked_sub(1)?;
+    if v >= map[last].0 {
+        return Some(BlendPick::One(last));
+    }
+    let cur = map
+        .iter()
+        .position(|(value, _)| *value >= v)
+        .unwrap_or(last);
+    if cur == 0 || map[cur].0 == v {
+        return Some(BlendPick::One(cur));
+    }
+    let (pv, cv) = (map[cur - 1].0, map[cur].0);
+    let f = (v - pv) / (cv - pv);
+    Some(BlendPick::Two {
+        prev: cur - 1,
+        cur,
+        f,
+    })
+}
+
 /// The weights of an `average` map: each entry value over their single-precision sum
 /// (POV-Ray sums them in single precision); all 0 when they sum to 0.
 pub fn average_weights(values: impl Iterator<Item = f64> + Clone) -> impl Iterator<Item = f64> {
@@ -517,6 +549,20 @@ mod tests {
         assert_ne!(v, 0.5 * 0.1 + 0.3);
         let poly = shape(0.5, 1.0, 0.0, Wave::Poly(1.1));
         assert_eq!(poly, 0.5f64.powf(1.1f32 as f64));
+    }
+
+    #[test]
+    fn blend_map_search_steps_and_interpolates() {
+        let map = [(0.25, 'r'), (0.5, 'g'), (0.5, 'b'), (0.75, 'w')];
+        let pick = |v| search_blend_map(&map, v);
+        assert_eq!(pick(0.1), Some(BlendPick::One(0)));
+        assert_eq!(pick(0.5), Some(BlendPick::One(1)));
+        assert_eq!(pick(0.9), Some(BlendPick::One(3)));
+        let Some(BlendPick::Two { prev: 2, cur: 3, f }) = pick(0.625) else {
+            panic!("{:?}", pick(0.625));
+        };
+        assert!((f - 0.5).abs() < 1e-12);
+        assert_eq!(search_blend_map::<char>(&[], 0.5), None);
     }
 
     #[test]

@@ -5,7 +5,7 @@
 
 use crate::math::Vec3;
 use crate::noise_patterns::NoiseContext;
-use crate::patterns::{self, Lookup, PatternFn};
+use crate::patterns::{self, BlendPick, Lookup, PatternFn};
 use crate::unsupported::{self, Feature};
 use lang::ast::{self, Colour, FractalKind, Pattern, PigmentEntry};
 use lang::diag::Diagnostic;
@@ -209,27 +209,13 @@ impl Pigment {
     /// Colour-map lookup (Search_Blend_Map).
     fn blend(&self, v: f64, q: Vec3) -> Colour {
         let map = &self.map;
-        if map.is_empty() {
-            return Colour::BLACK;
+        match patterns::search_blend_map(map, v) {
+            None => Colour::BLACK,
+            Some(BlendPick::One(i)) => map[i].1.eval(q),
+            Some(BlendPick::Two { prev, cur, f }) => {
+                lerp(map[prev].1.eval(q), map[cur].1.eval(q), f)
+            }
         }
-        let last = map.len() - 1;
-        if v >= map[last].0 {
-            return map[last].1.eval(q);
-        }
-        if v <= map[0].0 {
-            return map[0].1.eval(q);
-        }
-        let i = map
-            .iter()
-            .position(|(value, _)| *value >= v)
-            .unwrap_or(last);
-        let (cv, ce) = &map[i];
-        if *cv == v || i == 0 {
-            return ce.eval(q);
-        }
-        let (pv, pe) = &map[i - 1];
-        let f = (v - pv) / (cv - pv);
-        lerp(pe.eval(q), ce.eval(q), f)
     }
 
     /// Whether every colour this pigment can produce is opaque (no filter, no transmit);

@@ -3,7 +3,7 @@
 //! transmitted ray (with interior fade) and the reflections of every layer.
 
 use crate::colour::Rgb;
-use crate::explain::TermKind;
+use crate::explain::{LightOutcome, TermKind};
 use crate::interior;
 use crate::lighting::Light;
 use crate::material::Layer;
@@ -277,10 +277,11 @@ impl<'w> Tracer<'w> {
     ) -> Rgb {
         let mut total = Rgb::BLACK;
         for (i, light) in self.lights().iter().enumerate() {
-            let c = self.one_light(light, f, s, n, lit.colour, lit.att, st);
+            let (c, outcome) = self.one_light(light, f, s, n, lit.colour, lit.att, st);
             let kind = TermKind::Light {
                 layer: lit.index,
                 light: i,
+                outcome,
             };
             self.note(|r| r.term(kind, c * lit.filter));
             total += c;
@@ -299,16 +300,16 @@ impl<'w> Tracer<'w> {
         c: Rgb,
         att: f64,
         st: &RayState,
-    ) -> Rgb {
+    ) -> (Rgb, LightOutcome) {
         let lray = light.ray_from(s.point, Vec3::ZERO);
         let mut lc = light.colour_at(s.point, &lray);
         if lc.is_zero() {
-            return Rgb::BLACK;
+            return (Rgb::BLACK, LightOutcome::OutOfReach);
         }
         let mut backside = false;
         if !s.double_illuminate && n.dot(lray.dir) < EPSILON {
             if f.diffuse_back == 0.0 {
-                return Rgb::BLACK;
+                return (Rgb::BLACK, LightOutcome::FacingAway);
             }
             backside = true;
         }
@@ -316,7 +317,7 @@ impl<'w> Tracer<'w> {
             lc = self.shadow_filter(light, s.point, &lray, lc, st);
         }
         if lc.is_zero() {
-            return Rgb::BLACK;
+            return (Rgb::BLACK, LightOutcome::Shadowed);
         }
         let mut tmp = Rgb::BLACK;
         let diffuse = if backside { f.diffuse_back } else { f.diffuse };
@@ -370,7 +371,7 @@ impl<'w> Tracer<'w> {
         if f.irid > 0.0 {
             tmp *= self.irid_factor(f, lray.dir, s.ray.dir, n);
         }
-        tmp
+        (tmp, LightOutcome::Lit)
     }
 }
 

@@ -18,6 +18,7 @@ pub enum Value {
     Interior(ast::Interior),
     Camera(ast::Camera),
     Light(ast::Light),
+    SkySphere(Box<ast::SkySphere>),
     Transform(Transform),
     ColourMap(Vec<(f64, ast::PigmentEntry)>),
     /// `function(…) { … }`, compiled.
@@ -56,6 +57,7 @@ impl Value {
             Value::Interior(_) => "interior identifier",
             Value::Camera(_) => "camera identifier",
             Value::Light(_) => "light source identifier",
+            Value::SkySphere(_) => "sky sphere identifier",
             Value::Transform(_) => "transform identifier",
             Value::ColourMap(_) => "color map identifier",
             Value::Array(_) => "array identifier",

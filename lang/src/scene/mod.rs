@@ -107,12 +107,11 @@ fn parse_statement(p: &mut Parser, scene: &mut Scene, state: &mut TopLevel) -> P
         }
         Some("sky_sphere") => {
             p.next()?;
-            if let Some(sky) = settings::parse_sky_sphere(p, span)? {
-                if scene.sky_sphere.is_some() {
-                    p.warn("Only one sky-sphere allowed (last one will be used).", span);
-                }
-                scene.sky_sphere = Some(sky);
+            let sky = settings::parse_sky_sphere(p, span)?;
+            if scene.sky_sphere.is_some() {
+                p.warn("Only one sky-sphere allowed (last one will be used).", span);
             }
+            scene.sky_sphere = Some(sky);
         }
         Some(kw @ ("fog" | "rainbow" | "media")) => {
             p.next()?;
@@ -213,7 +212,11 @@ pub fn parse_declared_item(p: &mut Parser) -> PResult<Option<Value>> {
             p.next()?;
             texture::parse_declared_material(p, span)?
         }
-        "sky_sphere" | "fog" | "rainbow" | "media" | "density" => {
+        "sky_sphere" => {
+            p.next()?;
+            Value::SkySphere(Box::new(settings::parse_sky_sphere(p, span)?))
+        }
+        "fog" | "rainbow" | "media" | "density" => {
             // Kept as an unsupported value: the warning comes where it is used, so the
             // many declarations of include files like skies.inc stay quiet.
             p.next()?;

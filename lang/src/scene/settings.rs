@@ -163,23 +163,20 @@ pub fn parse_background(p: &mut Parser) -> PResult<Colour> {
     Ok(c)
 }
 
-/// `sky_sphere { pigment {…}… [emission C] [transforms] }` (keyword consumed). `None` for a
-/// `sky_sphere { Ident }`, which the interpreter cannot hold yet (skipped with a warning).
-pub fn parse_sky_sphere(p: &mut Parser, span: Span) -> PResult<Option<SkySphere>> {
+/// `sky_sphere { [SkyIdent] pigment {…}… [emission C] [transforms] }` (keyword consumed).
+/// A declared sky sphere is copied, then modified by what follows (its new pigments go
+/// on top, its transforms after its own).
+pub fn parse_sky_sphere(p: &mut Parser, span: Span) -> PResult<SkySphere> {
     open(p, "sky_sphere")?;
-    if matches!(p.peek()?.kind, crate::parser::TokenKind::Ident(_)) {
-        p.warn(
-            "Declared sky_sphere identifiers are not supported yet; ignored.",
-            span,
-        );
-        super::tokens::skip_to_close(p, "sky_sphere")?;
-        return Ok(None);
-    }
-    let mut sky = SkySphere {
+    let declared = super::tokens::eat_ident(p, |v| match v {
+        crate::parser::Value::SkySphere(s) => Some((**s).clone()),
+        _ => None,
+    })?;
+    let mut sky = declared.unwrap_or(SkySphere {
         pigments: Vec::new(),
         emission: Colour::WHITE,
         transform: Transform::IDENTITY,
-    };
+    });
     loop {
         if let Some(t) = parse_transform_item(p)? {
             sky.transform = sky.transform.then(&t);
@@ -196,5 +193,24 @@ pub fn parse_sky_sphere(p: &mut Parser, span: Span) -> PResult<Option<SkySphere>
     if sky.pigments.is_empty() {
         return Err(p.error("Empty sky_sphere statement.", span));
     }
-    Ok(Some(sky))
+    Ok(sky)
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::ast::Pattern;
+
+    #[test]
+    fn declared_sky_spheres_are_copied_and_extended() {
+        let s = super::super::test_scene(
+            "#declare S = sky_sphere { pigment { bozo } emission rgb 0.5 }
+             sky_sphere { S pigment { checker } rotate y*90 }",
+        );
+        let sky = s.sky_sphere.expect("a sky sphere");
+        assert_eq!(sky.pigments.len(), 2);
+        assert!(matches!(sky.pigments[0].pattern, Pattern::Bozo));
+        assert!(matches!(sky.pigments[1].pattern, Pattern::Checker));
+        assert_eq!(sky.emission.r, 0.5);
+        assert!(!sky.transform.is_identity());
+    }
 }
