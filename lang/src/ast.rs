@@ -191,6 +191,7 @@ pub struct AreaLight {
     pub axis2: Vec3,
     pub size1: u32,
     pub size2: u32,
+    /// Adaptive subdivision level; POV-Ray's default when `adaptive` is not given is 100.
     pub adaptive: u32,
     pub jitter: bool,
     pub circular: bool,
@@ -353,6 +354,14 @@ pub struct Object {
     pub bounded_by: Vec<Object>,
     /// Where the object statement starts, for diagnostics and `explain`.
     pub span: Option<Span>,
+}
+
+/// A declared `material { … }`: what `material { Ident }` puts on an object.
+#[derive(Clone, Debug, Default)]
+pub struct Material {
+    pub texture: Vec<Texture>,
+    pub interior_texture: Option<Vec<Texture>>,
+    pub interior: Interior,
 }
 
 /// One texture layer.

@@ -155,9 +155,7 @@ impl Light {
                 axis2: a.axis2,
                 size1: a.size1.clamp(1, MAX_AREA_SIZE),
                 size2: a.size2.clamp(1, MAX_AREA_SIZE),
-                // The AST cannot tell "adaptive 0" from no `adaptive`; POV-Ray's default
-                // level is 100 (full subdivision).
-                adaptive: if a.adaptive == 0 { 100 } else { a.adaptive },
+                adaptive: a.adaptive,
                 circular: a.circular,
                 orient: a.orient,
             }),

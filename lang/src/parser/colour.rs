@@ -6,6 +6,7 @@ use super::expr::Num;
 use super::{PResult, Parser};
 use crate::ast::Colour;
 use crate::lexer::TokenKind;
+use crate::source::Span;
 
 /// The keywords that start a colour (used by `#declare` to recognise colour values).
 pub(crate) const COLOUR_STARTS: [&str; 15] = [
@@ -22,23 +23,80 @@ fn srgb_to_linear(v: f64) -> f64 {
     }
 }
 
-pub(super) fn parse_colour(p: &mut Parser) -> PResult<Colour> {
+/// Which channels a colour statement keeps.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(super) enum Channels {
+    /// Filter and transmit too (pigments, maps).
+    All,
+    /// RGB only (light colours, `ambient`, …): a bare expression is read as three terms, so
+    /// `ambient 0.1` is grey with nothing dropped, and filter or transmit that would be
+    /// dropped draws POV-Ray's warning.
+    Rgb,
+}
+
+pub(super) fn parse_colour(p: &mut Parser, channels: Channels) -> PResult<Colour> {
+    let at = p.peek()?.span;
     let _ = p.eat_keyword("color")? || p.eat_keyword("colour")?;
+    let rgb_only = channels == Channels::Rgb;
     let mut c = match p.peek()?.kind {
-        TokenKind::Keyword(k) if k.starts_with("rgb") || k.starts_with("srgb") => rgb_form(p, k)?,
+        TokenKind::Keyword(k) if k.starts_with("rgb") || k.starts_with("srgb") => {
+            let c = rgb_form(p, k)?;
+            if rgb_only {
+                warn_dropped(p, k.trim_start_matches('s'), &c, at);
+            }
+            c
+        }
         TokenKind::Keyword("red" | "green" | "blue" | "filter" | "transmit") => [0.0; 5],
-        _ => p.parse_numeric()?.promote(5).c,
+        _ => bare_expression(p, channels, at)?,
     };
     while let TokenKind::Keyword(k @ ("red" | "green" | "blue" | "filter" | "transmit")) =
         p.peek()?.kind
     {
-        p.next()?;
+        let at = p.next()?.span;
         let i = ["red", "green", "blue", "filter", "transmit"]
             .iter()
-            .position(|&w| w == k);
-        c[i.expect("matched above")] = p.parse_float()?;
+            .position(|&w| w == k)
+            .expect("matched above");
+        c[i] = p.parse_float()?;
+        if rgb_only && i >= 3 {
+            warn_dropped(p, k, &c, at);
+        }
     }
     Ok(Colour::from_array(c))
+}
+
+/// A colour written as a plain expression (`0.5`, `<1,0,0>`, `Red`, `Red*0.5`).
+fn bare_expression(p: &mut Parser, channels: Channels, at: Span) -> PResult<[f64; 5]> {
+    let v: Num = p.parse_numeric()?;
+    if channels == Channels::All {
+        return Ok(v.promote(5).c);
+    }
+    if v.n == 2 {
+        let msg = "RGB color expression expected but float or vector expression found.";
+        return Err(p.error(msg, at));
+    }
+    let c = if v.n == 1 { v.promote(3).c } else { v.c };
+    warn_dropped(p, "", &c, at);
+    Ok(c)
+}
+
+/// POV-Ray's warning when an RGB-only colour carries filter or transmit. `form` is how the
+/// colour was written: `rgbf`/`filter` and `rgbt`/`transmit` name one channel, `rgbft` and a
+/// bare expression both.
+fn warn_dropped(p: &mut Parser, form: &str, c: &[f64; 5], at: Span) {
+    let (what, dropped) = match form {
+        "rgb" => return,
+        "rgbf" | "filter" => ("filter component", c[3] != 0.0),
+        "rgbt" | "transmit" => ("transmit component", c[4] != 0.0),
+        _ => (
+            "filter and transmit components",
+            c[3] != 0.0 || c[4] != 0.0,
+        ),
+    };
+    if dropped {
+        let msg = format!("Expected pure RGB color expression, unexpected {what} will have no effect.");
+        p.warn(msg, at);
+    }
 }
 
 /// `rgb V`, `rgbf V`, `rgbt V`, `rgbft V` and the `srgb…` forms.
@@ -105,4 +163,52 @@ mod tests {
             "{err}"
         );
     }
+
+    fn rgb_warnings(src: &str) -> Vec<String> {
+        let out = crate::parse_str("t.pov", src, &Default::default());
+        assert!(out.scene.is_some(), "{:?}", out.diagnostics);
+        out.diagnostics
+            .into_iter()
+            .map(|d| d.message)
+            .filter(|m| m.starts_with("Expected pure RGB"))
+            .collect()
+    }
+
+    #[test]
+    fn rgb_only_colours_read_a_float_as_three_terms() {
+        let quiet = "#declare C = rgb <1, 0.5, 0>;
+            global_settings { ambient_light 1 }
+            light_source { 0, 1 }
+            light_source { 0, C*0.5 }
+            sphere { 0, 1 finish { ambient 0.1 } }";
+        assert!(rgb_warnings(quiet).is_empty());
+        let src = "light_source { 0, rgbf <1, 1, 1, 0.5> }
+            light_source { 0, rgbt <1, 1, 1, 0.5> }
+            light_source { 0, rgbft 0.5 }
+            light_source { 0, rgb 1 transmit 0.2 }
+            light_source { 0, <1, 1, 1, 0, 0.5> }";
+        let warned = rgb_warnings(src);
+        let tails: Vec<&str> = warned
+            .iter()
+            .map(|m| m.trim_start_matches("Expected pure RGB color expression, unexpected "))
+            .collect();
+        assert_eq!(
+            tails,
+            [
+                "filter component will have no effect.",
+                "transmit component will have no effect.",
+                "filter and transmit components will have no effect.",
+                "transmit component will have no effect.",
+                "filter and transmit components will have no effect.",
+            ]
+        );
+    }
+
+    #[test]
+    fn rgb_only_colours_reject_two_terms() {
+        let out = crate::parse_str("t.pov", "light_source { 0, <1, 1> }", &Default::default());
+        let msg = &out.diagnostics.last().expect("an error").message;
+        assert!(msg.starts_with("RGB color expression expected"), "{msg}");
+    }
 }
+

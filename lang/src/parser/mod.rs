@@ -336,20 +336,13 @@ impl Parser {
     /// A colour, with the whole colour syntax (`rgb…`, `color`, `red … transmit`, colour
     /// identifiers and expressions).
     pub fn parse_colour(&mut self) -> PResult<Colour> {
-        colour::parse_colour(self)
+        colour::parse_colour(self, colour::Channels::All)
     }
-    /// An RGB-only colour (light colours, `ambient_light`, …): filter and transmit are
-    /// dropped with POV-Ray's warning when non-zero.
+    /// An RGB-only colour (light colours, `ambient`, `ambient_light`, …), as POV-Ray reads
+    /// one: a float is spread over the three channels, and filter or transmit, which are
+    /// dropped, draw POV-Ray's warning when non-zero.
     pub fn parse_rgb_colour(&mut self) -> PResult<Colour> {
-        let start = self.peek()?.span;
-        let c = self.parse_colour()?;
-        if c.f != 0.0 || c.t != 0.0 {
-            self.warn(
-                "Expected pure RGB color expression, unexpected filter and transmit components \
-                 will have no effect.",
-                start,
-            );
-        }
+        let c = colour::parse_colour(self, colour::Channels::Rgb)?;
         Ok(Colour::rgb(c.r, c.g, c.b))
     }
     /// A string expression (literal, string identifier or string function) with its

@@ -298,6 +298,11 @@ fn lenient_forms_povray_accepts() {
         debug("#declare V = < -1 2 3 >; #debug vstr(3, V, \",\", 0, 0)"),
         "-1,2,3"
     );
+    // Without commas a minus is binary, as in POV-Ray: `<1 -1 3>` is `<0, 3>`.
+    assert_eq!(
+        debug("#declare V = <1 -1 3>; #debug vstr(2, V, \",\", 0, 0)"),
+        "0,3"
+    );
     assert_eq!(
         debug("#declare V = <1,2,3,>; #debug vstr(3, V, \",\", 0, 0)"),
         "1,2,3"

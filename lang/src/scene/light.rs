@@ -4,7 +4,7 @@
 use super::csg::transform_object;
 use super::objects::{parse_object, parse_object_mods};
 use super::tokens::{
-    allow_bool, close, comma, eat_ident, expected, open, parse_int, parse_rgb,
+    allow_bool, close, comma, eat_ident, expected, open, parse_int,
     skip_block_with_warning, starts_expression,
 };
 use super::transform::parse_transform_item;
@@ -25,7 +25,7 @@ pub fn parse_light(p: &mut Parser, span: Span) -> PResult<Light> {
     comma(p)?;
     // POV-Ray's colour parser accepts nothing at all, which leaves the light black.
     let colour = if starts_expression(p)? {
-        parse_rgb(p)?
+        p.parse_rgb_colour()?
     } else {
         Colour::BLACK
     };
@@ -178,7 +178,8 @@ fn area_or_default(light: &mut Light) -> &mut AreaLight {
         axis2: crate::math::Vec3::ZERO,
         size1: 0,
         size2: 0,
-        adaptive: 0,
+        // POV-Ray's default when `adaptive` is absent: subdivide fully.
+        adaptive: 100,
         jitter: false,
         circular: false,
         orient: false,
@@ -300,4 +301,22 @@ fn parse_looks_like(p: &mut Parser, light: &mut Light, span: Span) -> PResult<()
     obj.flags.no_shadow = true;
     light.looks_like = Some(Box::new(obj));
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    fn area(src: &str) -> crate::ast::AreaLight {
+        let s = super::super::test_scene(src);
+        s.lights[0].area.clone().expect("an area light")
+    }
+
+    #[test]
+    fn adaptive_defaults_to_full_subdivision_but_keeps_an_explicit_zero() {
+        let implicit = area("light_source { 0, 1 area_light x, z, 3, 3 }");
+        assert_eq!(implicit.adaptive, 100);
+        let zero = area("light_source { 0, 1 adaptive 0 area_light x, z, 3, 3 }");
+        assert_eq!(zero.adaptive, 0);
+        let after = area("light_source { 0, 1 area_light x, z, 3, 3 adaptive 2 }");
+        assert_eq!(after.adaptive, 2);
+    }
 }

@@ -210,7 +210,7 @@ pub fn parse_declared_item(p: &mut Parser) -> PResult<Option<Value>> {
         }
         "material" => {
             p.next()?;
-            texture::parse_declared_material(p, span)?
+            texture::parse_declared_material(p)?
         }
         "sky_sphere" => {
             p.next()?;

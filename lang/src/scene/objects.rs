@@ -5,7 +5,7 @@
 use super::csg::{invert_object, parse_csg, set_tree_flag, transform_object};
 use super::light::parse_light;
 use super::texture::{
-    default_texture, is_material_carrier, link_textures, parse_interior, parse_material,
+    default_texture, link_textures, parse_interior, parse_material,
     parse_pnf_block, parse_texture, MaterialTarget,
 };
 use super::tokens::{
@@ -122,7 +122,7 @@ fn parse_object_statement(p: &mut Parser, kw: &'static str, span: Span) -> PResu
 /// An object or light identifier used as an object.
 pub fn object_from_value(v: &Value, span: Span) -> Option<Object> {
     match v {
-        Value::Object(o) if !is_material_carrier(o) => Some((**o).clone()),
+        Value::Object(o) => Some((**o).clone()),
         Value::Light(l) => Some(new_object(Shape::Light(Box::new(l.clone())), span)),
         _ => None,
     }

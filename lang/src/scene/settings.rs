@@ -3,7 +3,7 @@
 
 use super::texture::pigment::parse_pigment;
 use super::tokens::{
-    allow_bool, close, open, parse_int, parse_rgb, peek_keyword, skip_block_with_warning,
+    allow_bool, close, open, parse_int, peek_keyword, skip_block_with_warning,
 };
 use super::transform::parse_transform_item;
 use crate::ast::{Colour, GlobalSettings, Pigment, SkySphere};
@@ -67,8 +67,8 @@ fn parse_setting(p: &mut Parser, g: &mut GlobalSettings, kw: &str, span: Span) -
     match kw {
         "max_trace_level" => g.max_trace_level = parse_max_trace_level(p, span)?,
         "adc_bailout" => g.adc_bailout = p.parse_float()?,
-        "ambient_light" => g.ambient_light = parse_rgb(p)?,
-        "irid_wavelength" => g.irid_wavelength = parse_rgb(p)?,
+        "ambient_light" => g.ambient_light = p.parse_rgb_colour()?,
+        "irid_wavelength" => g.irid_wavelength = p.parse_rgb_colour()?,
         "noise_generator" => {
             let n = parse_int(p)?;
             if !(1..=3).contains(&n) {
@@ -184,7 +184,7 @@ pub fn parse_sky_sphere(p: &mut Parser, span: Span) -> PResult<SkySphere> {
             let pg = parse_pigment(p, Pigment::solid(Colour::BLACK))?;
             sky.pigments.push(pg);
         } else if p.eat_keyword("emission")? {
-            sky.emission = parse_rgb(p)?;
+            sky.emission = p.parse_rgb_colour()?;
         } else {
             break;
         }

@@ -238,28 +238,6 @@ pub fn starts_colour(p: &mut Parser) -> PResult<bool> {
     })
 }
 
-/// A colour where only RGB counts (light colours, `ambient`, …): filter and transmit are
-/// dropped, with POV-Ray's warning unless they came from a float promoted to all channels.
-pub fn parse_rgb(p: &mut Parser) -> PResult<crate::ast::Colour> {
-    let span = p.peek()?.span;
-    let c = p.parse_colour()?;
-    let promoted = [c.g, c.b, c.f, c.t].iter().all(|&v| v == c.r);
-    let what = match (c.f != 0.0, c.t != 0.0) {
-        _ if promoted => None,
-        (true, true) => Some("filter and transmit components"),
-        (true, false) => Some("filter component"),
-        (false, true) => Some("transmit component"),
-        (false, false) => None,
-    };
-    if let Some(what) = what {
-        p.warn(
-            format!("Expected pure RGB color expression, unexpected {what} will have no effect."),
-            span,
-        );
-    }
-    Ok(crate::ast::Colour::rgb(c.r, c.g, c.b))
-}
-
 /// `Allow_Float`: a float if one follows, else `default`.
 pub fn allow_float(p: &mut Parser, default: f64) -> PResult<f64> {
     if is_float_start(p)? {

@@ -4,7 +4,7 @@
 //! complete (see `post`).
 
 use super::super::tokens::{
-    allow_float, close, comma, eat_ident, open, parse_rgb, peek_keyword, skip_block_with_warning,
+    allow_float, close, comma, eat_ident, open, peek_keyword, skip_block_with_warning,
     starts_expression,
 };
 use crate::ast::{Colour, Finish};
@@ -49,7 +49,7 @@ fn parse_finish_item(
     match kw {
         "ambient" | "emission" => {
             p.next()?;
-            let c = parse_rgb(p)?;
+            let c = p.parse_rgb_colour()?;
             if kw == "ambient" {
                 f.ambient = c;
             } else {
@@ -158,7 +158,7 @@ fn apply_albedo(f: &mut Finish, albedo: &Albedo) {
 fn parse_reflection(p: &mut Parser, f: &mut Finish) -> PResult<()> {
     let r = &mut f.reflection;
     if starts_expression(p)? {
-        let c = parse_rgb(p)?;
+        let c = p.parse_rgb_colour()?;
         r.min = c;
         r.max = c;
         r.falloff = 1.0;
@@ -169,10 +169,10 @@ fn parse_reflection(p: &mut Parser, f: &mut Finish) -> PResult<()> {
         return Ok(());
     }
     open(p, "reflection")?;
-    r.min = parse_rgb(p)?;
+    r.min = p.parse_rgb_colour()?;
     comma(p)?;
     let second = starts_expression(p)?;
-    r.max = if second { parse_rgb(p)? } else { r.min };
+    r.max = if second { p.parse_rgb_colour()? } else { r.min };
     while let Some(kw) = peek_keyword(p)? {
         let span = p.peek()?.span;
         match kw {

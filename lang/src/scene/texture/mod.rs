@@ -14,10 +14,9 @@ use super::tokens::{
     close, eat_ident, eat_keyword_before_directives, open, peek_keyword, skip_item, NestGuard,
 };
 use super::transform::parse_transform_item;
-use crate::ast::{Interior, Object, Shape, Texture};
+use crate::ast::{Interior, Material, Texture};
 use crate::math::Transform;
 use crate::parser::{PResult, Parser, TokenKind, Value};
-use crate::source::Span;
 
 /// The texture every `texture {}` (and every untextured object) starts from: the
 /// interpreter's current `#default` texture.
@@ -171,7 +170,7 @@ pub fn parse_interior(p: &mut Parser, interior: &mut Interior) -> PResult<()> {
             }
             "fade_colour" | "fade_color" => {
                 p.next()?;
-                interior.fade_colour = super::tokens::parse_rgb(p)?;
+                interior.fade_colour = p.parse_rgb_colour()?;
             }
             "media" => {
                 p.next()?;
@@ -221,33 +220,15 @@ pub struct MaterialTarget<'a> {
     pub interior: &'a mut Interior,
 }
 
-/// The keyword marking a declared material carried in a `Value::Object`.
-pub const MATERIAL_CARRIER: &str = "material";
-
-/// A declared `material`: the interpreter has no material value yet, so it travels as an
-/// object identifier whose shape is `Unsupported { keyword: "material" }` and whose
-/// textures and interior are the material's. Only `material { Ident }` accepts it.
-pub fn material_value(m: Object) -> Value {
-    Value::Object(Box::new(m))
-}
-
-/// The material carried by `v`, if it is one (see [`material_value`]).
-pub fn as_material(v: &Value) -> Option<Object> {
-    match v {
-        Value::Object(o) if is_material_carrier(o) => Some((**o).clone()),
-        _ => None,
-    }
-}
-
-pub fn is_material_carrier(o: &Object) -> bool {
-    matches!(&o.shape, Shape::Unsupported { keyword } if keyword == MATERIAL_CARRIER)
-}
-
 /// `material { [Ident] texture{…} interior_texture{…} interior{…} transforms }` (keyword
 /// consumed).
 pub fn parse_material(p: &mut Parser, m: MaterialTarget) -> PResult<()> {
     open(p, "material")?;
-    if let Some(id) = eat_ident(p, as_material)? {
+    let declared = eat_ident(p, |v| match v {
+        Value::Material(m) => Some((**m).clone()),
+        _ => None,
+    })?;
+    if let Some(id) = declared {
         link_textures(m.texture, id.texture);
         if let Some(it) = id.interior_texture {
             link_textures(m.interior_texture.get_or_insert_with(Vec::new), it);
@@ -281,20 +262,15 @@ pub fn parse_material(p: &mut Parser, m: MaterialTarget) -> PResult<()> {
 }
 
 /// `#declare M = material { … }` (keyword consumed).
-pub fn parse_declared_material(p: &mut Parser, span: Span) -> PResult<Value> {
-    let mut m = super::objects::new_object(
-        Shape::Unsupported {
-            keyword: MATERIAL_CARRIER.to_string(),
-        },
-        span,
-    );
+pub fn parse_declared_material(p: &mut Parser) -> PResult<Value> {
+    let mut m = Material::default();
     let target = MaterialTarget {
         texture: &mut m.texture,
         interior_texture: &mut m.interior_texture,
         interior: &mut m.interior,
     };
     parse_material(p, target)?;
-    Ok(material_value(m))
+    Ok(Value::Material(Box::new(m)))
 }
 
 /// A layered texture for `#declare T = texture{…} texture{…}` (keyword consumed): each
@@ -355,5 +331,23 @@ mod tests {
         );
         assert_eq!(colours(&s.objects[0].texture), [(1.0, 0.0, 0.0)]);
         assert_eq!(s.objects[0].interior.ior, 1.5);
+    }
+
+    #[test]
+    fn a_declared_material_is_its_own_value_type() {
+        let s = super::super::test_scene(
+            "#declare M = material { texture { pigment { rgb x } } }\n\
+             #declare N = material { M texture { pigment { rgb y } } }\n\
+             sphere { 0, 1 material { N } }",
+        );
+        assert_eq!(colours(&s.objects[0].texture), [(0.0, 1.0, 0.0), (1.0, 0.0, 0.0)]);
+        let out = crate::parse_str(
+            "t.pov",
+            "#declare M = material { texture { pigment { rgb x } } }\nobject { M }",
+            &Default::default(),
+        );
+        assert!(out.scene.is_none());
+        let msg = &out.diagnostics.last().expect("an error").message;
+        assert!(msg.contains("material identifier"), "{msg}");
     }
 }
