@@ -286,6 +286,25 @@ pub enum Shape {
         minor: f64,
         sturm: bool,
     },
+    /// `quadric { <A,B,C>, <D,E,F>, <G,H,I>, J }`: the surface
+    /// `A x² + B y² + C z² + D xy + E xz + F yz + G x + H y + I z + J = 0`; inside where
+    /// the left side is ≤ 0. `a` = (A, B, C) for (x², y², z²), `b` = (D, E, F) for
+    /// (xy, xz, yz), `c` = (G, H, I) for (x, y, z), `d` = J.
+    Quadric {
+        a: Vec3,
+        b: Vec3,
+        c: Vec3,
+        d: f64,
+    },
+    /// `poly { N, <…> }`, `cubic { <…> }` (order 3), `quartic { <…> }` (order 4): the
+    /// surface `Σ c·xⁱ yʲ zᵏ = 0` (i + j + k ≤ order), inside where the sum is below 1e-4.
+    /// `coefficients` has (N+1)(N+2)(N+3)/6 entries in POV-Ray's order: i from N down to 0,
+    /// then j from N−i down to 0, then k from N−i−j down to 0 (x⁴, x³y, x³z, x³, x²y², …, 1).
+    Poly {
+        order: u32,
+        coefficients: Vec<f64>,
+        sturm: bool,
+    },
     Disc {
         center: Vec3,
         normal: Vec3,

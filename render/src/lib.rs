@@ -35,6 +35,7 @@ pub mod normal;
 pub mod output;
 pub mod patterns;
 pub mod pigment;
+pub mod progress;
 pub mod queries;
 mod raster;
 mod shading;
@@ -78,6 +79,8 @@ pub struct RenderOptions {
     /// Acceleration structure for the top-level objects (`--accel`); the image does not
     /// depend on it.
     pub accel: accel::AccelKind,
+    /// Called as rows (or antialiasing blocks) finish; see [`progress`].
+    pub progress: Option<progress::ProgressHook>,
 }
 
 impl Default for RenderOptions {
@@ -96,6 +99,7 @@ impl Default for RenderOptions {
             start_col: None,
             end_col: None,
             accel: accel::AccelKind::Bvh,
+            progress: None,
         }
     }
 }

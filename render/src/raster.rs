@@ -6,6 +6,7 @@
 
 use crate::colour::Rgb;
 use crate::film::{Image, Pixel};
+use crate::progress::Counter;
 use crate::stats::Stats;
 use crate::trace::{TraceColour, Tracer};
 use crate::world::World;
@@ -85,6 +86,7 @@ fn sample(tr: &mut Tracer, x: f64, y: f64, alpha: bool) -> TraceColour {
 }
 
 fn render_plain(world: &World, opts: &RenderOptions, r: Region, image: &mut Image) -> Stats {
+    let progress = Counter::new(opts.progress.as_ref(), u64::from(r.y1 - r.y0));
     let rows: Vec<(u32, Vec<Pixel>, Stats)> = (r.y0..r.y1)
         .into_par_iter()
         .map_init(
@@ -96,6 +98,7 @@ fn render_plain(world: &World, opts: &RenderOptions, r: Region, image: &mut Imag
                     .collect();
                 let mut stats = std::mem::replace(&mut tr.stats, before);
                 stats.pixels += row.len() as u64;
+                progress.tick();
                 (y, row, stats)
             },
         )
@@ -158,6 +161,7 @@ fn render_aa(
         alpha: opts.output_alpha,
     };
     let blocks = grid_blocks(r, opts.width, opts.height);
+    let progress = Counter::new(opts.progress.as_ref(), blocks.len() as u64);
     let done: Vec<(Region, Vec<Sample>, Stats)> = blocks
         .into_par_iter()
         .map_init(
@@ -166,6 +170,7 @@ fn render_aa(
                 let before = std::mem::take(&mut tr.stats);
                 let px = aa_block(tr, b, &p);
                 let stats = std::mem::replace(&mut tr.stats, before);
+                progress.tick();
                 (b, px, stats)
             },
         )

@@ -21,6 +21,8 @@ pub enum ShapeKind {
     Cylinder,
     Cone,
     Torus,
+    Quadric,
+    Poly,
     Disc,
     Triangle,
     SmoothTriangle,
@@ -29,13 +31,15 @@ pub enum ShapeKind {
 }
 
 impl ShapeKind {
-    pub const ALL: [ShapeKind; 11] = [
+    pub const ALL: [ShapeKind; 13] = [
         ShapeKind::Sphere,
         ShapeKind::Plane,
         ShapeKind::Box,
         ShapeKind::Cylinder,
         ShapeKind::Cone,
         ShapeKind::Torus,
+        ShapeKind::Quadric,
+        ShapeKind::Poly,
         ShapeKind::Disc,
         ShapeKind::Triangle,
         ShapeKind::SmoothTriangle,
@@ -50,6 +54,8 @@ impl ShapeKind {
             ShapeKind::Cylinder => "Cylinder",
             ShapeKind::Cone => "Cone",
             ShapeKind::Torus => "Torus",
+            ShapeKind::Quadric => "Quadric",
+            ShapeKind::Poly => "Poly",
             ShapeKind::Disc => "Disc",
             ShapeKind::Triangle => "Triangle",
             ShapeKind::SmoothTriangle => "Smooth Triangle",

@@ -11,7 +11,7 @@ use crate::material::Material;
 use crate::math::{Aabb, Ray, Vec3};
 use crate::noise_patterns::NoiseContext;
 use crate::shapes::csg::{Csg, CsgKind};
-use crate::shapes::{boxes, cone, cylinder, disc, plane, sphere, torus, triangle};
+use crate::shapes::{boxes, cone, cylinder, disc, plane, poly, quadric, sphere, torus, triangle};
 use crate::shapes::{Geometry, Hit, Leaf, Node};
 use crate::sky::Sky;
 use crate::stats::Stats;
@@ -519,6 +519,21 @@ fn primitive(shape: &Shape) -> Option<Geometry> {
             }
         }
         Shape::Torus { major, minor, .. } => Geometry::Torus(torus::Torus { major, minor }),
+        Shape::Quadric { a, b, c, d } => Geometry::Quadric(quadric::Quadric {
+            squares: a,
+            mixed: b,
+            linear: c,
+            constant: d,
+        }),
+        Shape::Poly {
+            order,
+            ref coefficients,
+            sturm,
+        } => Geometry::Poly(poly::Poly::new(
+            order as usize,
+            coefficients.clone(),
+            sturm,
+        )?),
         Shape::Disc {
             center,
             normal,

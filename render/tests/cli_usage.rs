@@ -19,6 +19,11 @@ fn help_lists_the_switches() {
         "Declare=",
         "check",
         "--message-format",
+        "explain",
+        "--pixel",
+        "--accel",
+        "--stats-json",
+        "--progress",
     ] {
         assert!(
             run.stdout.contains(sw),

@@ -8,12 +8,6 @@ use crate::ast::Colour;
 use crate::lexer::TokenKind;
 use crate::source::Span;
 
-/// The keywords that start a colour (used by `#declare` to recognise colour values).
-pub(crate) const COLOUR_STARTS: [&str; 15] = [
-    "color", "colour", "rgb", "rgbf", "rgbt", "rgbft", "srgb", "srgbf", "srgbt", "srgbft", "red",
-    "green", "blue", "filter", "transmit",
-];
-
 /// sRGB transfer function, decoded to linear.
 fn srgb_to_linear(v: f64) -> f64 {
     if v <= 0.04045 {

@@ -1,7 +1,7 @@
 //! `#declare`, `#local`, `#undef`, right-hand sides of any type, and arrays (creation,
 //! initialisers, element access and element assignment).
 
-use super::colour::COLOUR_STARTS;
+use super::describe::COLOUR_KEYWORDS;
 use super::expr::Num;
 use super::symbols::Entry;
 use super::{Array, PResult, Parser, Value};
@@ -139,7 +139,7 @@ impl Parser {
             TokenKind::Keyword("array") => self.parse_array(),
             TokenKind::Keyword("function") => self.parse_function(),
             TokenKind::Keyword("spline") => self.parse_spline(),
-            TokenKind::Keyword(k) if COLOUR_STARTS.contains(k) => {
+            TokenKind::Keyword(k) if COLOUR_KEYWORDS.contains(k) => {
                 Ok(Value::colour(self.parse_colour()?))
             }
             TokenKind::Ident(n) if self.is_opaque_value(n) => self.take_ident_value(),

@@ -52,7 +52,7 @@ impl Parser {
             "warning" => self.dir_message(span, "warning"),
             "error" => self.dir_message(span, "error"),
             "render" | "statistics" => self.dir_message(span, kw),
-            "default" => self.dir_default(span),
+            "default" => self.parse_default_body(),
             "fopen" => self.dir_fopen(),
             "fclose" => self.dir_fclose(),
             "read" => self.dir_read(),
@@ -101,10 +101,22 @@ impl Parser {
         Ok(())
     }
 
-    /// `#default { texture{…} | pigment{…} | normal{…} | finish{…} … }`.
-    fn dir_default(&mut self, span: Span) -> PResult<()> {
-        self.expect_punct("{")?;
-        while !self.eat_punct("}")? {
+    /// The `{ … }` of `#default` or of `default` written without `#` (the keyword consumed;
+    /// POV-Ray's `Parse_Default`): each `texture`, `pigment`, `normal` or `finish` changes
+    /// the default texture that later statements start from.
+    pub fn parse_default_body(&mut self) -> PResult<()> {
+        if !self.eat_punct("{")? {
+            return Err(self.found_instead("Missing { after", "default"));
+        }
+        loop {
+            match self.peek()?.kind {
+                TokenKind::Punct("}") => {
+                    self.next()?;
+                    return Ok(());
+                }
+                TokenKind::Keyword("texture" | "pigment" | "normal" | "finish" | "camera") => {}
+                _ => return Err(self.found_instead("No matching } in", "default")),
+            }
             let at = self.peek()?.span;
             match (self.item_hook)(self)? {
                 Some(Value::Texture(mut layers)) if !layers.is_empty() => {
@@ -113,16 +125,8 @@ impl Parser {
                 Some(Value::Pigment(p)) => self.defaults.pigment = p,
                 Some(Value::Finish(f)) => self.defaults.finish = f,
                 Some(Value::Normal(n)) => self.defaults.normal = Some(n),
-                Some(v) => {
-                    let msg = format!("#default cannot take a {}.", v.type_name());
-                    return Err(self.error(msg, at));
-                }
-                None => return Err(self.unexpected("texture, pigment, normal or finish")),
-            }
-            if self.peek()?.kind == TokenKind::Eof {
-                return Err(self.error("No matching } in #default.", span));
+                _ => self.warn("A default camera is not supported yet; ignored.", at),
             }
         }
-        Ok(())
     }
 }

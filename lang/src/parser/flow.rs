@@ -158,7 +158,7 @@ impl Parser {
             }
             TokenKind::Keyword(_) => Ok(true),
             _ => Err(self.error(
-                format!("Expected identifier, {} found instead", t.kind.describe()),
+                format!("Expected identifier, {} found instead", self.describe(&t.kind)),
                 t.span,
             )),
         }

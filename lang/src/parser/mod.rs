@@ -9,7 +9,7 @@
 //! Submodules: [`stream`] (token source stack), `directives` (dispatch and the small
 //! directives), `flow` (conditionals and loops), `declare` (`#declare`/`#local`/arrays),
 //! `macros`, `include`, `fileio` (`#fopen`…), `expr` (expressions), `builtins` (built-in
-//! functions), `objects` (`trace`, `min_extent`…), `strings`, `colour`, `funcparse` (user
+//! functions), `objects` (`trace`, `min_extent`…), `strings`, `colour`, `describe` (token names in messages), `funcparse` (user
 //! functions), `spline`, [`symbols`], [`value`].
 //!
 //! Depth: macro calls, includes and expression nesting are limited by counters
@@ -20,6 +20,7 @@ mod builtins;
 mod colour;
 mod datetime;
 mod declare;
+pub mod describe;
 mod directives;
 mod expr;
 mod fileio;
@@ -277,18 +278,6 @@ impl Parser {
             .filter(|&(d, c)| d <= (name.len().max(c.len()) / 3).max(1))
             .min_by_key(|&(d, c)| (d, strsim::levenshtein(name, c), c.len()))?;
         Some(format!("did you mean '{}'?", best.1))
-    }
-
-    /// How a token is named in messages; declared identifiers are named by their type.
-    pub fn describe(&self, kind: &TokenKind) -> String {
-        match kind {
-            TokenKind::Ident(n) => match self.symbols.entry(n) {
-                Some(symbols::Entry::Value(v)) => v.type_name().to_string(),
-                Some(symbols::Entry::Macro(_)) => "macro identifier".into(),
-                _ => kind.describe(),
-            },
-            _ => kind.describe(),
-        }
     }
 
     /// The value of a declared identifier, if `name` is one.

@@ -47,8 +47,12 @@ impl Value {
     pub fn type_name(&self) -> &'static str {
         match self {
             Value::Float(_) => "float identifier",
-            Value::Vector(_) => "vector identifier",
-            Value::Colour(_) => "color identifier",
+            Value::Vector(c) => match c.len() {
+                2 => "uv vector identifier",
+                4 => "4d-vector identifier",
+                _ => "vector identifier",
+            },
+            Value::Colour(_) => "colour identifier",
             Value::Str(_) => "string identifier",
             Value::Object(_) => "object identifier",
             Value::Texture(_) => "texture identifier",
@@ -58,10 +62,11 @@ impl Value {
             Value::Interior(_) => "interior identifier",
             Value::Material(_) => "material identifier",
             Value::Camera(_) => "camera identifier",
-            Value::Light(_) => "light source identifier",
+            // POV-Ray declares a light source as an object.
+            Value::Light(_) => "object identifier",
             Value::SkySphere(_) => "sky sphere identifier",
             Value::Transform(_) => "transform identifier",
-            Value::ColourMap(_) => "color map identifier",
+            Value::ColourMap(_) => "colour map identifier",
             Value::Array(_) => "array identifier",
             Value::Function(_) => "function identifier",
             Value::Spline(_) => "spline identifier",

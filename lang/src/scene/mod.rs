@@ -15,6 +15,7 @@ mod csg;
 mod light;
 mod mesh;
 mod objects;
+mod poly;
 mod polygon;
 mod post;
 mod settings;
@@ -103,7 +104,7 @@ fn parse_statement(p: &mut Parser, scene: &mut Scene, state: &mut TopLevel) -> P
         }
         Some("default") => {
             p.next()?;
-            parse_default(p)?;
+            p.parse_default_body()?;
         }
         Some("sky_sphere") => {
             p.next()?;
@@ -125,26 +126,6 @@ fn parse_statement(p: &mut Parser, scene: &mut Scene, state: &mut TopLevel) -> P
         }
     }
     Ok(true)
-}
-
-/// `default { texture{…} | pigment{…} | normal{…} | finish{…} }` written without `#`
-/// (POV-Ray's `Parse_Default`), changing the interpreter's default texture like `#default`.
-fn parse_default(p: &mut Parser) -> PResult<()> {
-    tokens::open(p, "default")?;
-    while !p.eat_punct("}")? {
-        let at = p.peek()?.span;
-        match parse_declared_item(p)? {
-            Some(Value::Texture(mut layers)) if !layers.is_empty() => {
-                p.defaults = layers.swap_remove(0)
-            }
-            Some(Value::Pigment(pg)) => p.defaults.pigment = pg,
-            Some(Value::Finish(f)) => p.defaults.finish = f,
-            Some(Value::Normal(n)) => p.defaults.normal = Some(n),
-            Some(v) => return Err(p.error(format!("default cannot take a {}.", v.type_name()), at)),
-            None => return Err(expected(p, "texture, pigment, normal or finish")?),
-        }
-    }
-    Ok(())
 }
 
 /// Parses a scene item (`sphere {…}`, `texture {…}`, `pigment {…}`, `finish {…}`,

@@ -23,9 +23,9 @@ const EPSILON: f64 = 1e-10;
 /// Shapes POV-Ray has that the AST cannot hold yet.
 #[rustfmt::skip]
 const UNSUPPORTED_SHAPES: &[&str] = &[
-    "bicubic_patch", "blob", "cubic", "height_field", "isosurface", "julia_fractal", "lathe",
-    "light_group", "ovus", "parametric", "poly", "polynomial", "prism", "quadric",
-    "quartic", "sor", "sphere_sweep", "superellipsoid", "text",
+    "bicubic_patch", "blob", "height_field", "isosurface", "julia_fractal", "lathe",
+    "light_group", "ovus", "parametric", "polynomial", "prism", "sor", "sphere_sweep",
+    "superellipsoid", "text",
 ];
 
 /// A fresh object around `shape`, with nothing attached yet.
@@ -61,7 +61,8 @@ fn is_object_keyword(k: &str) -> bool {
 const OBJECT_KEYWORDS: &[&str] = &[
     "sphere", "plane", "box", "cylinder", "cone", "torus", "disc", "triangle",
     "smooth_triangle", "mesh", "mesh2", "polygon", "union", "merge", "intersection",
-    "difference", "composite", "object", "light_source",
+    "difference", "composite", "object", "light_source", "quadric", "cubic", "quartic",
+    "poly",
 ];
 
 /// POV-Ray's `Parse_Object`: one object statement or object identifier, `None` (nothing
@@ -172,6 +173,8 @@ fn parse_shape(p: &mut Parser, kw: &str, span: Span) -> PResult<Shape> {
             }
         }
         "disc" => parse_disc(p)?,
+        "quadric" => super::poly::parse_quadric(p)?,
+        "cubic" | "quartic" | "poly" => super::poly::parse_poly(p, kw)?,
         "triangle" => parse_triangle(p, span)?,
         _ => parse_smooth_triangle(p, span)?,
     })
@@ -451,7 +454,7 @@ fn parse_flag(p: &mut Parser, obj: &mut Object, kw: &str, span: Span) -> PResult
         "sturm" => {
             p.next()?;
             let on = allow_bool(p)?;
-            if let Shape::Torus { sturm, .. } = &mut obj.shape {
+            if let Shape::Torus { sturm, .. } | Shape::Poly { sturm, .. } = &mut obj.shape {
                 *sturm = on;
             }
         }

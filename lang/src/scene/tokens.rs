@@ -2,6 +2,7 @@
 //! POV-Ray's error texts, optional floats and commas, peeking at keywords and identifiers,
 //! and skipping blocks the grammar parses but does not model.
 
+use crate::parser::describe::{COLOUR_KEYWORDS, FLOAT_KEYWORDS, VECTOR_KEYWORDS};
 use crate::parser::{PResult, Parser, TokenKind, Value};
 use crate::source::Span;
 use std::cell::Cell;
@@ -34,32 +35,6 @@ impl Drop for NestGuard {
         NESTING.with(|n| n.set(n.get().saturating_sub(1)));
     }
 }
-
-/// Keywords that start a colour (POV-Ray's `CASE_COLOUR`).
-const COLOUR_KEYWORDS: &[&str] = &[
-    "color", "colour", "rgb", "rgbf", "rgbt", "rgbft", "srgb", "srgbf", "srgbt", "srgbft", "red",
-    "green", "blue", "filter", "transmit",
-];
-
-/// Keywords that start a float expression (POV-Ray's `CASE_FLOAT`): constants and functions.
-#[rustfmt::skip]
-const FLOAT_KEYWORDS: &[&str] = &[
-    "abs", "acos", "acosh", "asc", "asin", "asinh", "atan", "atan2", "atanh", "bitwise_and",
-    "bitwise_or", "bitwise_xor", "ceil", "clock", "clock_delta", "clock_on", "cos", "cosh",
-    "defined", "degrees", "dimension_size", "dimensions", "div", "exp", "false", "file_exists",
-    "final_clock", "final_frame", "floor", "frame_number", "image_height", "image_width",
-    "initial_clock", "initial_frame", "inside", "int", "ln", "log", "max", "min", "mod", "no",
-    "now", "off", "on", "pi", "pow", "radians", "rand", "seed", "select", "sin", "sinh", "sqr",
-    "sqrt", "strcmp", "strlen", "tan", "tanh", "true", "val", "vdot", "version", "vlength",
-    "yes",
-];
-
-/// Keywords that start a vector expression (`x`, `vcross(…)`, …).
-#[rustfmt::skip]
-const VECTOR_KEYWORDS: &[&str] = &[
-    "x", "y", "z", "t", "u", "v", "vaxis_rotate", "vcross", "vnormalize", "vrotate",
-    "vturbulence", "min_extent", "max_extent", "trace",
-];
 
 /// The next token's keyword, if it is one.
 pub fn peek_keyword(p: &mut Parser) -> PResult<Option<&'static str>> {
@@ -135,37 +110,19 @@ pub fn peek_span(p: &mut Parser) -> PResult<Span> {
     Ok(p.peek()?.span)
 }
 
-/// How POV-Ray names a token in "…, X found instead": keywords and punctuation bare,
-/// built-in functions and colour keywords by their kind (a float literal is POV-Ray's
-/// "float function 'float constant'"), declared identifiers by their type.
-pub fn describe_next(p: &mut Parser) -> PResult<String> {
-    let kind = p.peek()?.kind.clone();
-    Ok(match kind {
-        TokenKind::Float(_) => "float function 'float constant'".into(),
-        TokenKind::Keyword(k) if FLOAT_KEYWORDS.contains(&k) => format!("float function '{k}'"),
-        TokenKind::Keyword(k) if VECTOR_KEYWORDS.contains(&k) => format!("vector function '{k}'"),
-        TokenKind::Keyword(k) if COLOUR_KEYWORDS.contains(&k) && !k.starts_with("colo") => {
-            format!("color keyword '{k}'")
-        }
-        TokenKind::Keyword(s) | TokenKind::Punct(s) => s.to_string(),
-        _ => p.describe(&kind),
-    })
-}
-
 /// `Found_Instead_Error`: "<what> '<context>', <next token> found instead", at the next token.
 pub fn found_instead(
     p: &mut Parser,
     what: &str,
     context: &str,
 ) -> PResult<Box<crate::diag::Diagnostic>> {
-    let found = describe_next(p)?;
-    let span = peek_span(p)?;
-    Ok(p.error(format!("{what} '{context}', {found} found instead"), span))
+    Ok(p.found_instead(what, context))
 }
 
 /// `Expectation_Error`: "Expected '<what>', <next token> found instead".
 pub fn expected(p: &mut Parser, what: &str) -> PResult<Box<crate::diag::Diagnostic>> {
-    let found = describe_next(p)?;
+    let kind = p.peek()?.kind.clone();
+    let found = p.describe(&kind);
     let span = peek_span(p)?;
     Ok(p.error(format!("Expected '{what}', {found} found instead"), span))
 }

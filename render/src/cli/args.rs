@@ -7,13 +7,17 @@
 
 use super::collect::Collector;
 use super::ini::split_key;
-use super::options::{MessageFormat, Opt, Settings, Value};
+use super::options::{MessageFormat, Opt, Progress, Settings, Value};
+use crate::accel::AccelKind;
+use std::path::PathBuf;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Mode {
     Render,
     /// `povrs check scene.pov`: parse only.
     Check,
+    /// `povrs explain scene.pov --pixel X,Y`: print one pixel's ray tree.
+    Explain,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -44,6 +48,7 @@ pub fn parse_args(args: &[String]) -> Parsed {
 fn walk(c: &mut Collector, args: &[String]) -> Result<Command, String> {
     let (mode, mut rest) = match args.split_first() {
         Some((first, rest)) if first == "check" => (Mode::Check, rest),
+        Some((first, rest)) if first == "explain" => (Mode::Explain, rest),
         _ => (Mode::Render, args),
     };
     while let Some((arg, tail)) = rest.split_first() {
@@ -90,6 +95,10 @@ fn walk(c: &mut Collector, args: &[String]) -> Result<Command, String> {
 enum Plain {
     Set(Opt),
     MessageFormat,
+    Accel,
+    StatsJson,
+    Progress,
+    Pixel,
 }
 
 /// A plain-form option and its value when written `--name=value`.
@@ -107,6 +116,10 @@ fn plain_option(arg: &str) -> Option<(Plain, Option<&str>)> {
             "library-path" => Plain::Set(Opt::LibraryPath),
             "parse-timeout" => Plain::Set(Opt::ParseTimeout),
             "message-format" => Plain::MessageFormat,
+            "accel" => Plain::Accel,
+            "stats-json" => Plain::StatsJson,
+            "progress" => Plain::Progress,
+            "pixel" => Plain::Pixel,
             _ => return None,
         };
         return Some((plain, inline));
@@ -123,21 +136,46 @@ fn plain_option(arg: &str) -> Option<(Plain, Option<&str>)> {
 }
 
 fn apply_plain(c: &mut Collector, plain: Plain, name: &str, value: &str) -> Result<(), String> {
+    let s = &mut c.settings;
     match plain {
-        Plain::Set(opt) => c.apply(opt, name, Value::Text(value)),
+        Plain::Set(opt) => return c.apply(opt, name, Value::Text(value)),
         Plain::MessageFormat => {
-            c.settings.message_format = match value {
+            s.message_format = match value {
                 "rustc" | "human" => MessageFormat::Rustc,
                 "pov" | "povray" => MessageFormat::Pov,
-                _ => {
-                    return Err(format!(
-                        "--message-format must be 'rustc' or 'pov', not '{value}'"
-                    ))
-                }
-            };
-            Ok(())
+                _ => return Err(one_of("--message-format", "'rustc' or 'pov'", value)),
+            }
         }
+        Plain::Accel => {
+            s.accel = AccelKind::from_name(value)
+                .ok_or_else(|| one_of("--accel", "'none', 'grid' or 'bvh'", value))?
+        }
+        Plain::StatsJson if value.is_empty() => return Err("--stats-json needs a file".into()),
+        Plain::StatsJson => s.stats_json = Some(PathBuf::from(value)),
+        Plain::Progress => {
+            s.progress = match value {
+                "auto" => Progress::Auto,
+                "json" => Progress::Json,
+                "none" => Progress::None,
+                _ => return Err(one_of("--progress", "'auto', 'json' or 'none'", value)),
+            }
+        }
+        Plain::Pixel => s.pixel = Some(parse_pixel(value)?),
     }
+    Ok(())
+}
+
+fn one_of(option: &str, choices: &str, value: &str) -> String {
+    format!("{option} must be {choices}, not '{value}'")
+}
+
+/// `X,Y`: two whole numbers.
+fn parse_pixel(value: &str) -> Result<(u32, u32), String> {
+    let coord = |t: &str| t.trim().parse::<u32>().ok();
+    value
+        .split_once(',')
+        .and_then(|(x, y)| Some((coord(x)?, coord(y)?)))
+        .ok_or_else(|| format!("--pixel expects X,Y (two whole numbers), not '{value}'"))
 }
 
 fn starts_with_number(rest: &[String]) -> bool {
@@ -243,6 +281,26 @@ mod tests {
         let p = parse(&["--frobnicate", "+Q2", "s.pov"]);
         assert!(p.command.is_ok());
         assert_eq!(p.warnings.len(), 2, "{:?}", p.warnings);
+    }
+
+    #[test]
+    fn povrs_only_options() {
+        let p = parse(&["explain", "s.pov", "--pixel", "3, 4", "--accel=grid"]);
+        assert_eq!(p.command, Ok(Command::Run(Mode::Explain)));
+        assert_eq!(p.settings.pixel, Some((3, 4)));
+        assert_eq!(p.settings.accel, AccelKind::Grid);
+        let s = settings(&["s.pov", "--stats-json", "st.json", "--progress", "json"]);
+        assert_eq!(s.stats_json.as_deref(), Some(Path::new("st.json")));
+        assert_eq!(s.progress, Progress::Json);
+        for bad in [
+            &["--pixel", "3"][..],
+            &["--pixel=-1,2"],
+            &["--accel", "kd"],
+            &["--progress=bar"],
+            &["--stats-json="],
+        ] {
+            assert!(parse(bad).command.is_err(), "{bad:?}");
+        }
     }
 
     #[test]

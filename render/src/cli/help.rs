@@ -7,6 +7,8 @@ Usage:
   povrs [switches] [+I]scene[.pov] [file.ini ...]
   povrs scene.pov -o out.png -W 640 -H 480
   povrs check scene.pov          parse only, print diagnostics
+  povrs explain scene.pov --pixel X,Y [switches]
+                                 print the ray tree of one pixel
 
 POV-Ray switches (+ turns on or sets, - turns off; letters in any case):
   +I<file>        scene file (.pov added when there is no extension)
@@ -37,6 +39,11 @@ Plain options:
   -L, --library-path <d>  include directory
   --message-format <fmt>  'rustc' (default) or 'pov' diagnostics
   --parse-timeout <s>     give up parsing after s seconds (endless loops)
+  --accel <kind>          'bvh' (default), 'grid' or 'none' over the objects
+  --stats-json <file>     write ray and intersection counts as JSON
+  --progress <mode>       'auto' (a bar when stderr is a terminal), 'json'
+                          (one JSON line per finished row or block) or 'none'
+  --pixel <x>,<y>         the pixel for 'explain', 0-based from the top left
   -h, --help              this text
   --version               print the version
 

@@ -4,13 +4,16 @@
 
 mod args;
 mod collect;
+mod explain;
 mod help;
 mod ini;
 mod options;
 mod paths;
 mod plan;
+mod progress;
 mod report;
 mod run;
+mod stats_json;
 mod table;
 
 use args::Command;

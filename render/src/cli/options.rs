@@ -4,6 +4,7 @@
 //! INI keys and switches both resolve to an [`Opt`]; [`Settings::apply`] is the only code
 //! that interprets a value, so `Width=640` and `+W640` cannot drift apart.
 
+use crate::accel::AccelKind;
 use std::path::PathBuf;
 
 /// How diagnostics are printed on stderr.
@@ -56,6 +57,25 @@ pub struct Settings {
     pub message_format: MessageFormat,
     /// `--parse-timeout`: stop parsing after this many seconds (endless `#while` loops).
     pub parse_timeout: Option<f64>,
+    /// `--accel`: the structure over the top-level objects.
+    pub accel: AccelKind,
+    /// `--stats-json`: where to write the render statistics.
+    pub stats_json: Option<PathBuf>,
+    /// `--progress`: how render progress is shown on stderr.
+    pub progress: Progress,
+    /// `--pixel X,Y` for `povrs explain`, 0-based from the top left.
+    pub pixel: Option<(u32, u32)>,
+}
+
+/// `--progress`: how render progress is shown on stderr.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Progress {
+    /// A bar when stderr is a terminal, nothing otherwise.
+    #[default]
+    Auto,
+    /// One JSON object per line for each finished row or block.
+    Json,
+    None,
 }
 
 /// `File_Gamma`: the transfer curve of the written file.
@@ -94,6 +114,10 @@ impl Default for Settings {
             end_col: None,
             message_format: MessageFormat::Rustc,
             parse_timeout: None,
+            accel: AccelKind::default(),
+            stats_json: None,
+            progress: Progress::Auto,
+            pixel: None,
         }
     }
 }

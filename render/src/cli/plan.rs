@@ -53,6 +53,7 @@ pub fn render_options(s: &Settings) -> Result<RenderOptions, String> {
         end_row,
         start_col,
         end_col,
+        accel: s.accel,
         ..RenderOptions::default()
     })
 }

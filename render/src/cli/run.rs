@@ -3,10 +3,13 @@
 //! when there was no error, and atomically, so a failed run leaves no file behind.
 
 use super::args::Mode;
+use super::explain;
 use super::options::Settings;
 use super::paths;
 use super::plan;
+use super::progress;
 use super::report::Reporter;
+use super::stats_json;
 use crate::stats::Stats;
 use crate::RenderOptions;
 use lang::ast::Scene;
@@ -19,16 +22,32 @@ use std::time::{Duration, Instant};
 #[derive(Debug)]
 pub struct Failed;
 
+/// What to do with the scene once it parsed.
+enum Target {
+    Check,
+    Image(RenderOptions, Option<PathBuf>),
+    Explain(RenderOptions, (u32, u32)),
+}
+
 pub fn run(mode: Mode, s: &Settings, r: &mut Reporter) -> Result<(), Failed> {
     let scene_path = find_scene(s).map_err(|e| fail(r, e))?;
     let target = match mode {
-        Mode::Check => None,
-        Mode::Render => Some(prepare_render(s, &scene_path).map_err(|e| fail(r, e))?),
-    };
+        Mode::Check => Ok(Target::Check),
+        Mode::Render => prepare_render(s, &scene_path).map(|(o, out)| Target::Image(o, out)),
+        Mode::Explain => explain::prepare(s).map(|(o, px)| Target::Explain(o, px)),
+    }
+    .map_err(|e| fail(r, e))?;
+    if let (Target::Explain(..), Some(note)) = (&target, explain::caveat(s)) {
+        r.warning(note);
+    }
     let (scene, sources) = parse(s, &scene_path, r)?;
     match target {
-        Some((opts, output)) => render_and_write(s, &scene, &sources, &opts, output, r),
-        None => Ok(()),
+        Target::Image(opts, output) => render_and_write(s, &scene, &sources, &opts, output, r),
+        Target::Explain(opts, (x, y)) => {
+            explain::print(&scene, &sources, &opts, x, y);
+            Ok(())
+        }
+        Target::Check => Ok(()),
     }
 }
 
@@ -61,12 +80,20 @@ fn render_and_write(
     output: Option<PathBuf>,
     r: &mut Reporter,
 ) -> Result<(), Failed> {
+    let opts = &RenderOptions {
+        progress: progress::hook(s.progress),
+        ..opts.clone()
+    };
     let started = Instant::now();
     let result = crate::render(scene, opts);
     let render_time = started.elapsed();
     r.emit(&result.warnings, sources);
     if s.verbose {
         r.info(&stats_block(&result.stats, opts, render_time));
+    }
+    if let Some(path) = &s.stats_json {
+        stats_json::write(&result.stats, path)
+            .map_err(|e| fail(r, format!("cannot write '{}': {e}", path.display())))?;
     }
     let Some(path) = output else {
         return Ok(());

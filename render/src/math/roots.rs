@@ -78,7 +78,7 @@ fn eval(c: &[f64], t: f64) -> (f64, f64) {
 }
 
 /// The root of a polynomial monotone on `[a, b]`, if its sign changes there.
-fn bracketed_root(c: &[f64], mut a: f64, mut b: f64) -> Option<f64> {
+pub(crate) fn bracketed_root(c: &[f64], mut a: f64, mut b: f64) -> Option<f64> {
     let (fa, _) = eval(c, a);
     let (fb, _) = eval(c, b);
     if fa == 0.0 {

@@ -12,24 +12,39 @@ use std::io::{self, BufWriter};
 use std::path::{Path, PathBuf};
 
 /// Writes `path` by letting `fill` write a temporary file in the same directory, then
-/// renaming it into place. On any error the temporary file is removed.
+/// renaming it into place. On any error, or a panic in `fill`, the temporary file is
+/// removed.
 pub fn write_atomically(
     path: &Path,
     fill: impl FnOnce(&mut BufWriter<File>) -> io::Result<()>,
 ) -> io::Result<()> {
-    let tmp = temp_path(path);
-    let result = (|| {
-        let mut w = BufWriter::new(File::create(&tmp)?);
-        fill(&mut w)?;
-        let file = w.into_inner().map_err(|e| e.into_error())?;
-        file.sync_all()?;
-        drop(file);
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
+    let mut tmp = TempFile {
+        path: temp_path(path),
+        renamed: false,
+    };
+    let mut w = BufWriter::new(File::create(&tmp.path)?);
+    fill(&mut w)?;
+    let file = w.into_inner().map_err(|e| e.into_error())?;
+    file.sync_all()?;
+    drop(file);
+    std::fs::rename(&tmp.path, path)?;
+    tmp.renamed = true;
+    Ok(())
+}
+
+/// Removes the temporary file when dropped before it was renamed into place: an early
+/// return and unwinding both pass through here.
+struct TempFile {
+    path: PathBuf,
+    renamed: bool,
+}
+
+impl Drop for TempFile {
+    fn drop(&mut self) {
+        if !self.renamed {
+            let _ = std::fs::remove_file(&self.path);
+        }
     }
-    result
 }
 
 /// `dir/.name.tmp-<pid>`: hidden, in the target's directory so the rename stays on one
@@ -61,6 +76,15 @@ mod tests {
         });
         assert!(err.is_err());
         assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0);
+        let panicked = std::panic::catch_unwind(|| {
+            write_atomically(&target, |w| {
+                w.write_all(b"partial")?;
+                w.flush()?;
+                panic!("fill panics");
+            })
+        });
+        assert!(panicked.is_err());
+        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0, "after a panic");
         write_atomically(&target, |w| w.write_all(b"ok")).unwrap();
         assert_eq!(std::fs::read(&target).unwrap(), b"ok");
         std::fs::remove_dir_all(&dir).unwrap();

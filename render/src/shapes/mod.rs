@@ -9,6 +9,8 @@ pub mod cylinder;
 pub mod disc;
 pub mod node;
 pub mod plane;
+pub mod poly;
+pub mod quadric;
 pub mod sphere;
 pub mod torus;
 pub mod triangle;
@@ -47,6 +49,8 @@ pub enum Geometry {
     Cylinder(cylinder::Cylinder),
     Cone(cone::Cone),
     Torus(torus::Torus),
+    Quadric(quadric::Quadric),
+    Poly(poly::Poly),
     Disc(disc::Disc),
     Triangle(triangle::Triangle),
     SmoothTriangle(triangle::SmoothTriangle),
@@ -62,6 +66,8 @@ impl Geometry {
             Geometry::Cylinder(_) => "cylinder",
             Geometry::Cone(_) => "cone",
             Geometry::Torus(_) => "torus",
+            Geometry::Quadric(_) => "quadric",
+            Geometry::Poly(_) => "poly",
             Geometry::Disc(_) => "disc",
             Geometry::Triangle(_) => "triangle",
             Geometry::SmoothTriangle(_) => "smooth_triangle",
@@ -76,6 +82,8 @@ impl Geometry {
             Geometry::Cylinder(_) => ShapeKind::Cylinder,
             Geometry::Cone(_) => ShapeKind::Cone,
             Geometry::Torus(_) => ShapeKind::Torus,
+            Geometry::Quadric(_) => ShapeKind::Quadric,
+            Geometry::Poly(_) => ShapeKind::Poly,
             Geometry::Disc(_) => ShapeKind::Disc,
             Geometry::Triangle(_) => ShapeKind::Triangle,
             Geometry::SmoothTriangle(_) => ShapeKind::SmoothTriangle,
@@ -91,6 +99,8 @@ impl Geometry {
             Geometry::Cylinder(s) => s.intersect(ray, out),
             Geometry::Cone(s) => s.intersect(ray, out),
             Geometry::Torus(s) => s.intersect(ray, out),
+            Geometry::Quadric(s) => s.intersect(ray, out),
+            Geometry::Poly(s) => s.intersect(ray, out),
             Geometry::Disc(s) => s.intersect(ray, out),
             Geometry::Triangle(s) => s.intersect(ray, out),
             Geometry::SmoothTriangle(s) => s.intersect(ray, out),
@@ -106,6 +116,8 @@ impl Geometry {
             Geometry::Cylinder(s) => s.inside(p),
             Geometry::Cone(s) => s.inside(p),
             Geometry::Torus(s) => s.inside(p),
+            Geometry::Quadric(s) => s.inside(p),
+            Geometry::Poly(s) => s.inside(p),
             Geometry::Disc(s) => s.inside(p),
             Geometry::Triangle(_) | Geometry::SmoothTriangle(_) => false,
         }
@@ -115,7 +127,7 @@ impl Geometry {
     pub fn bounds(&self) -> Aabb {
         match self {
             Geometry::Sphere(s) => s.bounds(),
-            Geometry::Plane(_) => Aabb::INFINITE,
+            Geometry::Plane(_) | Geometry::Quadric(_) | Geometry::Poly(_) => Aabb::INFINITE,
             Geometry::Box(s) => s.bounds(),
             Geometry::Cylinder(s) => s.bounds(),
             Geometry::Cone(s) => s.bounds(),

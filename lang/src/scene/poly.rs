@@ -1,0 +1,142 @@
+//! Algebraic surfaces: `quadric { <A,B,C>, <D,E,F>, <G,H,I>, J }` and the polynomial
+//! shapes `cubic { <20 coefficients> }`, `quartic { <35 coefficients> }` and
+//! `poly { N, <(N+1)(N+2)(N+3)/6 coefficients> }` (POV-Ray's `Parse_Quadric`,
+//! `Parse_Poly` and `Parse_Coeffs`). `sturm` is an object modifier, read with the others.
+
+use super::tokens::comma;
+use crate::ast::Shape;
+use crate::parser::{PResult, Parser};
+
+/// The highest order POV-Ray accepts.
+const MAX_ORDER: f64 = 35.0;
+
+/// The parameters of `quadric` (keyword and `{` consumed).
+pub fn parse_quadric(p: &mut Parser) -> PResult<Shape> {
+    let a = p.parse_vector()?;
+    comma(p)?;
+    let b = p.parse_vector()?;
+    comma(p)?;
+    let c = p.parse_vector()?;
+    comma(p)?;
+    let d = p.parse_float()?;
+    Ok(Shape::Quadric { a, b, c, d })
+}
+
+/// The parameters of `cubic`, `quartic` or `poly` (keyword and `{` consumed).
+pub fn parse_poly(p: &mut Parser, kw: &str) -> PResult<Shape> {
+    let order = match kw {
+        "cubic" => 3,
+        "quartic" => 4,
+        _ => {
+            let at = p.peek()?.span;
+            let v = p.parse_float()?.trunc();
+            comma(p)?;
+            if !(2.0..=MAX_ORDER).contains(&v) {
+                return Err(p.error("Order of poly is out of range.", at));
+            }
+            v as u32
+        }
+    };
+    Ok(Shape::Poly {
+        order,
+        coefficients: parse_coeffs(p, order)?,
+        sturm: false,
+    })
+}
+
+/// `Parse_Coeffs`: exactly as many floats as the order has terms, in angle brackets, so a
+/// short list fails at `>` (a float was expected) and a long one at the extra comma.
+fn parse_coeffs(p: &mut Parser, order: u32) -> PResult<Vec<f64>> {
+    let n = order as usize;
+    let count = (n + 1) * (n + 2) * (n + 3) / 6;
+    p.expect_punct("<")?;
+    let mut coeffs = Vec::with_capacity(count);
+    coeffs.push(p.parse_float()?);
+    while coeffs.len() < count {
+        comma(p)?;
+        coeffs.push(p.parse_float()?);
+    }
+    p.expect_punct(">")?;
+    Ok(coeffs)
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::ast::Shape;
+    use crate::math::Vec3;
+
+    fn shape(src: &str) -> Shape {
+        super::super::test_scene(src).objects[0].shape.clone()
+    }
+
+    fn error(src: &str) -> String {
+        let out = crate::parse_str("t.pov", src, &Default::default());
+        assert!(out.scene.is_none(), "{src} parsed");
+        out.diagnostics.last().unwrap().message.clone()
+    }
+
+    #[test]
+    fn quadric_keeps_its_four_groups() {
+        let s = shape("quadric { <1, 2, 3>, <4, 5, 6>, <7, 8, 9>, -10 scale 2 }");
+        let Shape::Quadric { a, b, c, d } = s else {
+            panic!("{s:?}")
+        };
+        assert_eq!(
+            (a, b, c, d),
+            (
+                Vec3::new(1.0, 2.0, 3.0),
+                Vec3::new(4.0, 5.0, 6.0),
+                Vec3::new(7.0, 8.0, 9.0),
+                -10.0
+            )
+        );
+    }
+
+    #[test]
+    fn polys_read_their_coefficients_and_sturm() {
+        let cubic: Vec<String> = (1..=20).map(|i| i.to_string()).collect();
+        let s = shape(&format!("cubic {{ <{}> sturm }}", cubic.join(", ")));
+        let Shape::Poly {
+            order: 3,
+            coefficients,
+            sturm: true,
+        } = s
+        else {
+            panic!("{s:?}")
+        };
+        assert_eq!(coefficients.len(), 20);
+        assert_eq!(coefficients[19], 20.0);
+        let s = shape("poly { 2, <1,0,0,0,1,0,0,1,0,-1> }");
+        assert!(matches!(
+            s,
+            Shape::Poly {
+                order: 2,
+                sturm: false,
+                ..
+            }
+        ));
+        let zeros = vec!["0"; 35].join(",");
+        let s = shape(&format!("quartic {{ <{zeros}> sturm off }}"));
+        assert!(matches!(
+            s,
+            Shape::Poly {
+                order: 4,
+                sturm: false,
+                ..
+            }
+        ));
+    }
+
+    #[test]
+    fn wrong_orders_and_counts_are_pov_ray_errors() {
+        assert_eq!(
+            error("poly { 1, <1,2,3,4> }"),
+            "Order of poly is out of range."
+        );
+        assert_eq!(error("poly { 36, <1> }"), "Order of poly is out of range.");
+        assert!(error("poly { 5, <1,2> }").contains("Expected 'numeric expression', > found"));
+        let long: Vec<String> = (1..=21).map(|i| i.to_string()).collect();
+        let msg = error(&format!("cubic {{ <{}> }}", long.join(",")));
+        assert!(msg.contains("Expected '>'"), "{msg}");
+    }
+}
