@@ -82,13 +82,11 @@ fn warn_dropped(p: &mut Parser, form: &str, c: &[f64; 5], at: Span) {
         "rgb" => return,
         "rgbf" | "filter" => ("filter component", c[3] != 0.0),
         "rgbt" | "transmit" => ("transmit component", c[4] != 0.0),
-        _ => (
-            "filter and transmit components",
-            c[3] != 0.0 || c[4] != 0.0,
-        ),
+        _ => ("filter and transmit components", c[3] != 0.0 || c[4] != 0.0),
     };
     if dropped {
-        let msg = format!("Expected pure RGB color expression, unexpected {what} will have no effect.");
+        let msg =
+            format!("Expected pure RGB color expression, unexpected {what} will have no effect.");
         p.warn(msg, at);
     }
 }
@@ -205,4 +203,3 @@ mod tests {
         assert!(msg.starts_with("RGB color expression expected"), "{msg}");
     }
 }
-

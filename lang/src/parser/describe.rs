@@ -41,7 +41,10 @@ impl Parser {
             Err(e) => return e,
         };
         let found = self.describe(&tok.kind);
-        self.error(format!("{what} '{context}', {found} found instead"), tok.span)
+        self.error(
+            format!("{what} '{context}', {found} found instead"),
+            tok.span,
+        )
     }
 
     /// How POV-Ray names a token in messages: keywords and punctuation bare (`colour` by
@@ -111,12 +114,24 @@ mod tests {
             ("", "\"s\"", "string literal"),
             ("", "sphere", "sphere"),
             ("#declare F = 1;", "F", "float function 'float identifier'"),
-            ("#declare F = <1,2,3>;", "F", "vector function 'vector identifier'"),
+            (
+                "#declare F = <1,2,3>;",
+                "F",
+                "vector function 'vector identifier'",
+            ),
             ("#declare F = <1,2>;", "F", "uv vector identifier"),
             ("#declare F = <1,2,3,4>;", "F", "4d-vector identifier"),
             ("#declare F = rgb 1;", "F", "colour identifier"),
-            ("#declare F = light_source { 0, 1 }", "F", "object identifier"),
-            ("#declare F = color_map { [0 rgb 0] }", "F", "colour map identifier"),
+            (
+                "#declare F = light_source { 0, 1 }",
+                "F",
+                "object identifier",
+            ),
+            (
+                "#declare F = color_map { [0 rgb 0] }",
+                "F",
+                "colour map identifier",
+            ),
             ("#declare F = pigment { rgb 1 }", "F", "pigment identifier"),
         ];
         for (decl, item, want) in cases {

@@ -125,7 +125,10 @@ impl Parser {
                 Some(Value::Pigment(p)) => self.defaults.pigment = p,
                 Some(Value::Finish(f)) => self.defaults.finish = f,
                 Some(Value::Normal(n)) => self.defaults.normal = Some(n),
-                _ => self.warn("A default camera is not supported yet; ignored.", at),
+                Some(Value::Camera(_)) => {
+                    self.warn("A default camera is not supported yet; ignored.", at)
+                }
+                _ => return Err(self.found_instead("No matching } in", "default")),
             }
         }
     }

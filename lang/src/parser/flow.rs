@@ -158,7 +158,10 @@ impl Parser {
             }
             TokenKind::Keyword(_) => Ok(true),
             _ => Err(self.error(
-                format!("Expected identifier, {} found instead", self.describe(&t.kind)),
+                format!(
+                    "Expected identifier, {} found instead",
+                    self.describe(&t.kind)
+                ),
                 t.span,
             )),
         }

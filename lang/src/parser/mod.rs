@@ -137,14 +137,15 @@ impl Parser {
 
     fn predeclare(&mut self, input_name: &str) {
         let o = &self.opts;
-        let frame = if o.clock_on { 1.0 } else { 0.0 };
+        // Outside an animation POV-Ray leaves the frame and clock-range identifiers at 0,
+        // even when `+K` sets the clock (checked with povray +K0.5).
         let floats = [
-            ("clock_delta", if o.clock_on { 1.0 } else { 0.0 }),
-            ("frame_number", frame),
-            ("initial_frame", frame),
-            ("final_frame", frame),
-            ("initial_clock", o.clock),
-            ("final_clock", o.clock),
+            ("clock_delta", 0.0),
+            ("frame_number", 0.0),
+            ("initial_frame", 0.0),
+            ("final_frame", 0.0),
+            ("initial_clock", 0.0),
+            ("final_clock", 0.0),
             ("image_width", o.image_width as f64),
             ("image_height", o.image_height as f64),
         ];
@@ -214,6 +215,17 @@ impl Parser {
     /// Consumes the keyword if it is next.
     pub fn eat_keyword(&mut self, kw: &str) -> PResult<bool> {
         let hit = self.peek_is_keyword(kw)?;
+        if hit {
+            self.next()?;
+        }
+        Ok(hit)
+    }
+    /// Consumes the keyword `kw` only if it is the very next token, without carrying out a
+    /// directive that may come first. For optional continuations of a declared item
+    /// (`#declare T = texture{…} texture{…}`), where POV-Ray too leaves a following
+    /// `#declare` for after the current one is stored.
+    pub fn eat_keyword_before_directives(&mut self, kw: &str) -> PResult<bool> {
+        let hit = self.stream.next_is_keyword(kw);
         if hit {
             self.next()?;
         }

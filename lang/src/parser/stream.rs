@@ -176,6 +176,12 @@ impl Stream {
         t.is_some_and(|t| t.kind == TokenKind::Punct(p))
     }
 
+    /// Whether the next token is the keyword `kw`, judged like [`Self::next_is_punct`].
+    pub(crate) fn next_is_keyword(&self, kw: &str) -> bool {
+        let t = self.peeked.as_ref().or_else(|| self.raw_peek());
+        t.is_some_and(|t| matches!(t.kind, TokenKind::Keyword(k) if k == kw))
+    }
+
     /// Counts work and fails once the parse timeout has passed.
     fn tick(&mut self) -> Result<(), String> {
         self.ticks = self.ticks.wrapping_add(1);

@@ -4,8 +4,8 @@
 use super::csg::transform_object;
 use super::objects::{parse_object, parse_object_mods};
 use super::tokens::{
-    allow_bool, close, comma, eat_ident, expected, open, parse_int,
-    skip_block_with_warning, starts_expression,
+    allow_bool, close, comma, eat_ident, expected, open, parse_int, skip_block_with_warning,
+    starts_expression,
 };
 use super::transform::parse_transform_item;
 use crate::ast::{AreaLight, Colour, Light, LightKind};

@@ -5,8 +5,8 @@
 use super::csg::{invert_object, parse_csg, set_tree_flag, transform_object};
 use super::light::parse_light;
 use super::texture::{
-    default_texture, link_textures, parse_interior, parse_material,
-    parse_pnf_block, parse_texture, MaterialTarget,
+    default_texture, link_textures, parse_interior, parse_material, parse_pnf_block, parse_texture,
+    MaterialTarget,
 };
 use super::tokens::{
     allow_bool, allow_float, close, comma, eat_ident, expected, open, skip_block_with_warning,

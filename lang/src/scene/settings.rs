@@ -2,9 +2,7 @@
 //! `sky_sphere { … }`.
 
 use super::texture::pigment::parse_pigment;
-use super::tokens::{
-    allow_bool, close, open, parse_int, peek_keyword, skip_block_with_warning,
-};
+use super::tokens::{allow_bool, close, open, parse_int, peek_keyword, skip_block_with_warning};
 use super::transform::parse_transform_item;
 use crate::ast::{Colour, GlobalSettings, Pigment, SkySphere};
 use crate::math::Transform;

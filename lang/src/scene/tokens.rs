@@ -44,28 +44,6 @@ pub fn peek_keyword(p: &mut Parser) -> PResult<Option<&'static str>> {
     })
 }
 
-/// Consumes the keyword `kw` only if it is the very next raw token, without carrying out a
-/// directive that may come first. Used for the optional continuation of a declared item
-/// (`#declare T = texture{…} texture{…}`), where POV-Ray too leaves a following `#declare`
-/// for after the current one is stored.
-pub fn eat_keyword_before_directives(p: &mut Parser, kw: &str) -> PResult<bool> {
-    let next_is_kw = match &p.stream.peeked {
-        Some(t) => t.kind == TokenKind::Keyword(kw_static(kw)),
-        None => p
-            .stream
-            .raw_peek()
-            .is_some_and(|t| matches!(t.kind, TokenKind::Keyword(k) if k == kw)),
-    };
-    if next_is_kw {
-        p.next()?;
-    }
-    Ok(next_is_kw)
-}
-
-fn kw_static(kw: &str) -> &'static str {
-    crate::lexer::reserved::lookup(kw).unwrap_or("")
-}
-
 fn ident_sample<'a>(p: &'a Parser, name: &str) -> Option<&'a Value> {
     match p.ident_value(name)? {
         Value::Array(a) => a.items.iter().flatten().next(),

@@ -207,6 +207,26 @@ pub fn options(timeout: Duration) -> ParseOptions {
 /// Returns a problem description for a hang (stopping well after the timeout) or an
 /// error without a location; panics and stack overflows show up as themselves.
 pub fn check(name: &str, text: &str, opts: &ParseOptions) -> Result<(), String> {
+    // A loop that never polls the parse timeout would hang the test run itself, so the
+    // check runs on its own thread and a watchdog reports it instead of waiting forever.
+    let limit = opts.parse_timeout.unwrap_or(Duration::from_secs(10)) * 10 + Duration::from_secs(5);
+    let (name_owned, text_owned, opts_owned) = (name.to_string(), text.to_string(), opts.clone());
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(check_unwatched(&name_owned, &text_owned, &opts_owned));
+    });
+    match rx.recv_timeout(limit) {
+        Ok(result) => result,
+        Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
+            Err(format!("hang: no result after {limit:?}"))
+        }
+        Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
+            Err("the check panicked".to_string())
+        }
+    }
+}
+
+fn check_unwatched(name: &str, text: &str, opts: &ParseOptions) -> Result<(), String> {
     let lexed = lex(FileId(0), text);
     std::hint::black_box(&lexed);
     let limit = opts.parse_timeout.unwrap_or(Duration::from_secs(10)) * 5 + Duration::from_secs(1);

@@ -10,9 +10,7 @@ mod pattern_tests;
 pub(super) mod pigment;
 mod warp;
 
-use super::tokens::{
-    close, eat_ident, eat_keyword_before_directives, open, peek_keyword, skip_item, NestGuard,
-};
+use super::tokens::{close, eat_ident, open, peek_keyword, skip_item, NestGuard};
 use super::transform::parse_transform_item;
 use crate::ast::{Interior, Material, Texture};
 use crate::math::Transform;
@@ -277,7 +275,7 @@ pub fn parse_declared_material(p: &mut Parser) -> PResult<Value> {
 /// further `texture` goes on top.
 pub fn parse_declared_texture(p: &mut Parser) -> PResult<Vec<Texture>> {
     let mut layers = parse_texture(p)?;
-    while eat_keyword_before_directives(p, "texture")? {
+    while p.eat_keyword_before_directives("texture")? {
         let top = parse_texture(p)?;
         link_textures(&mut layers, top);
     }
@@ -340,7 +338,10 @@ mod tests {
              #declare N = material { M texture { pigment { rgb y } } }\n\
              sphere { 0, 1 material { N } }",
         );
-        assert_eq!(colours(&s.objects[0].texture), [(0.0, 1.0, 0.0), (1.0, 0.0, 0.0)]);
+        assert_eq!(
+            colours(&s.objects[0].texture),
+            [(0.0, 1.0, 0.0), (1.0, 0.0, 0.0)]
+        );
         let out = crate::parse_str(
             "t.pov",
             "#declare M = material { texture { pigment { rgb x } } }\nobject { M }",
