@@ -43,34 +43,6 @@ pub struct Pigment {
     map: Vec<(f64, Entry)>,
 }
 
-/// Default colours for list patterns (pigment.cpp).
-fn default_list(kind: &Kind) -> &'static [Colour] {
-    const BLUE: Colour = Colour::rgb(0.0, 0.0, 1.0);
-    const GREEN: Colour = Colour::rgb(0.0, 1.0, 0.0);
-    const RED: Colour = Colour::rgb(1.0, 0.0, 0.0);
-    const MORTAR: Colour = Colour::rgb(0.5, 0.5, 0.5);
-    const BRICK: Colour = Colour::rgb(0.6, 0.15, 0.15);
-    const SIX: [Colour; 6] = [
-        RED,
-        GREEN,
-        BLUE,
-        Colour::rgb(1.0, 1.0, 0.0),
-        Colour::rgb(0.0, 1.0, 1.0),
-        Colour::rgb(1.0, 0.0, 1.0),
-    ];
-    let Kind::Pattern(l) = kind else {
-        return &[];
-    };
-    match l.pattern {
-        PatternFn::Checker => &[BLUE, GREEN],
-        PatternFn::Hexagon => &[BLUE, GREEN, RED],
-        PatternFn::Brick { .. } => &[MORTAR, BRICK],
-        PatternFn::Square => &SIX[..4],
-        PatternFn::Triangular | PatternFn::Cubic => &SIX,
-        _ => &[],
-    }
-}
-
 /// Default colour maps of continuous patterns without one (pigment.cpp); others use
 /// black → white.
 fn default_map(kind: &Kind) -> Vec<(f64, Entry)> {
@@ -155,7 +127,11 @@ impl Pigment {
             }
         };
         let mut list = list;
-        for (i, c) in default_list(&kind).iter().enumerate() {
+        let defaults = match kind {
+            Kind::Pattern(_) => p.pattern.default_list(),
+            _ => &[],
+        };
+        for (i, c) in defaults.iter().enumerate() {
             if list.len() <= i {
                 list.push(Entry::Colour(*c));
             }

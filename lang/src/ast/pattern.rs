@@ -7,6 +7,36 @@ use crate::math::{Transform, Vec3};
 use crate::source::Span;
 
 /// A pattern's identity and its own parameters. Wave shaping, turbulence and warps are in
+const BLUE: Colour = Colour::rgb(0.0, 0.0, 1.0);
+const GREEN: Colour = Colour::rgb(0.0, 1.0, 0.0);
+const RED: Colour = Colour::rgb(1.0, 0.0, 0.0);
+const MORTAR: Colour = Colour::rgb(0.5, 0.5, 0.5);
+const BRICK: Colour = Colour::rgb(0.6, 0.15, 0.15);
+/// POV-Ray's default list of triangular and cubic; square takes the first four.
+const SIX: [Colour; 6] = [
+    RED,
+    GREEN,
+    BLUE,
+    Colour::rgb(1.0, 1.0, 0.0),
+    Colour::rgb(0.0, 1.0, 1.0),
+    Colour::rgb(1.0, 0.0, 1.0),
+];
+
+impl Pattern {
+    /// POV-Ray's default colours of a pattern that picks by index (pigment.cpp); empty for
+    /// every other pattern. A list written in the scene overrides them entry by entry.
+    pub fn default_list(&self) -> &'static [Colour] {
+        match self {
+            Pattern::Checker => &[BLUE, GREEN],
+            Pattern::Hexagon => &[BLUE, GREEN, RED],
+            Pattern::Brick { .. } => &[MORTAR, BRICK],
+            Pattern::Square => &SIX[..4],
+            Pattern::Triangular | Pattern::Cubic => &SIX,
+            _ => &[],
+        }
+    }
+}
+
 /// `PatternModifiers`.
 #[derive(Clone, Debug)]
 pub enum Pattern {

@@ -44,9 +44,9 @@ impl Start {
             needs_turbulence: false,
         }
     }
-    fn listed(pattern: Pattern, list: &'static [Colour]) -> Start {
+    fn listed(pattern: Pattern) -> Start {
         Start {
-            list: Some(list),
+            list: Some(pattern.default_list()),
             no_frequency: true,
             ..Start::plain(pattern)
         }
@@ -58,21 +58,6 @@ impl Start {
         }
     }
 }
-
-const BLUE: Colour = Colour::rgb(0.0, 0.0, 1.0);
-const GREEN: Colour = Colour::rgb(0.0, 1.0, 0.0);
-const RED: Colour = Colour::rgb(1.0, 0.0, 0.0);
-const MORTAR: Colour = Colour::rgb(0.5, 0.5, 0.5);
-const BRICK: Colour = Colour::rgb(0.6, 0.15, 0.15);
-/// POV-Ray's default list of square, triangular and cubic (the first 4 for square).
-const SIX: [Colour; 6] = [
-    RED,
-    GREEN,
-    BLUE,
-    Colour::rgb(1.0, 1.0, 0.0),
-    Colour::rgb(0.0, 1.0, 1.0),
-    Colour::rgb(1.0, 0.0, 1.0),
-];
 
 /// The pattern started by keyword `kw` (not yet consumed), or `None` if `kw` is no
 /// pattern keyword. `current` is the pattern being modified (brick keeps its size).
@@ -88,12 +73,12 @@ pub(super) fn parse_pattern_keyword(
     }
     p.next()?;
     let start = match kw {
-        "checker" => Start::listed(Pattern::Checker, &[BLUE, GREEN]),
-        "hexagon" => Start::listed(Pattern::Hexagon, &[BLUE, GREEN, RED]),
-        "brick" => Start::listed(brick_or_default(current), &[MORTAR, BRICK]),
-        "square" => Start::listed(Pattern::Square, &SIX[..4]),
-        "triangular" => Start::listed(Pattern::Triangular, &SIX),
-        "cubic" => Start::listed(Pattern::Cubic, &SIX),
+        "checker" => Start::listed(Pattern::Checker),
+        "hexagon" => Start::listed(Pattern::Hexagon),
+        "brick" => Start::listed(brick_or_default(current)),
+        "square" => Start::listed(Pattern::Square),
+        "triangular" => Start::listed(Pattern::Triangular),
+        "cubic" => Start::listed(Pattern::Cubic),
         "gradient" => Start::plain(Pattern::Gradient(p.parse_vector()?.normalize())),
         "marble" => Start::triangle(Pattern::Marble),
         "wood" => Start::triangle(Pattern::Wood),
