@@ -195,7 +195,9 @@ impl Parser {
                 if r.promote(n).c[..n].contains(&0.0) {
                     self.warn("Divide by zero.", at);
                 }
-                l = l.zip(r, |a, b| a / b);
+                // POV-Ray answers any division by exactly zero with +HUGE_VAL, whatever the
+                // sign of the dividend (`-1/0` and `0/0` print `inf`).
+                l = l.zip(r, |a, b| if b == 0.0 { f64::INFINITY } else { a / b });
             }
         }
         Ok(l)

@@ -45,6 +45,14 @@ fn arithmetic_precedence_and_unary() {
 }
 
 #[test]
+fn division_by_zero_is_positive_huge_like_povray() {
+    // povray 3.7.0.10 prints "inf inf inf" for -1/0, 0/0 and 1/0, and "-inf" for -(1/0).
+    assert_eq!(eval("-1/0"), "inf");
+    assert_eq!(eval("0/0"), "inf");
+    assert_eq!(eval("-(1/0)"), "-inf");
+}
+
+#[test]
 fn vector_promotion() {
     assert_eq!(
         debug("#declare V = <1,2> + <1,2,3>; #debug vstr(3, V, \",\", 0, 1)"),
