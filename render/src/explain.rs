@@ -64,14 +64,13 @@ pub struct HitInfo {
 
 impl HitInfo {
     pub(crate) fn of(h: &Hit, ray: &Ray) -> HitInfo {
-        let n = if h.leaf.inverse { -h.normal } else { h.normal };
-        let from_inside = n.dot(ray.dir) > 0.0;
+        let (normal, from_inside) = h.facing_normal(ray.dir);
         HitInfo {
             shape: h.leaf.geom.keyword(),
             span: h.leaf.span,
             distance: h.t,
             point: h.point,
-            normal: if from_inside { -n } else { n },
+            normal,
             from_inside,
         }
     }

@@ -39,12 +39,7 @@ impl lang::ObjectQueries for Geometry {
             .into_iter()
             .filter(|h| h.t >= MIN_ISECT_DEPTH)
             .min_by(|a, b| a.t.total_cmp(&b.t))?;
-        let n = if hit.leaf.inverse {
-            -hit.normal
-        } else {
-            hit.normal
-        };
-        Some((hit.point, n))
+        Some((hit.point, hit.outward_normal()))
     }
 }
 

@@ -67,15 +67,7 @@ impl<'w> Tracer<'w> {
     /// ComputeTextureColour + ComputeLightedTexture for a hit.
     pub(crate) fn shade(&mut self, hit: &Hit<'w>, ray: &Ray, st: &RayState) -> TraceColour {
         let leaf = hit.leaf;
-        let mut raw = if leaf.inverse {
-            -hit.normal
-        } else {
-            hit.normal
-        };
-        let back = raw.dot(ray.dir) > 0.0;
-        if back {
-            raw = -raw;
-        }
+        let (raw, back) = hit.facing_normal(ray.dir);
         let pieces = self.world.materials[leaf.material as usize].pieces(hit.point, back);
         let mut total = TraceColour {
             rgb: Rgb::BLACK,

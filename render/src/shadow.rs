@@ -92,15 +92,7 @@ impl<'w> Tracer<'w> {
         let filtered = if material.opaque {
             Rgb::BLACK
         } else {
-            let mut n = if leaf.inverse {
-                -hit.normal
-            } else {
-                hit.normal
-            };
-            let back = n.dot(ray.dir) > 0.0;
-            if back {
-                n = -n;
-            }
+            let (n, back) = hit.facing_normal(ray.dir);
             let int = &world.interiors[id as usize];
             // A blended patterned texture lets through the weighted mean of what each of
             // its textures lets through.

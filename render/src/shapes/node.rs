@@ -20,6 +20,28 @@ pub struct Hit<'w> {
     pub leaf: &'w Leaf,
 }
 
+impl Hit<'_> {
+    /// The normal with `inverse` applied: POV-Ray negates it for inverted objects.
+    pub fn outward_normal(&self) -> Vec3 {
+        if self.leaf.inverse {
+            -self.normal
+        } else {
+            self.normal
+        }
+    }
+
+    /// The outward normal turned to face a ray travelling along `dir`, and whether the ray
+    /// met the surface from its back (inside) side.
+    pub fn facing_normal(&self, dir: Vec3) -> (Vec3, bool) {
+        let n = self.outward_normal();
+        if n.dot(dir) > 0.0 {
+            (-n, true)
+        } else {
+            (n, false)
+        }
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct Leaf {
     pub geom: Geometry,
