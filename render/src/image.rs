@@ -37,6 +37,19 @@ pub struct Image {
 }
 
 impl Image {
+    /// A 16-bit greyscale image of `width * height` linear values, row 0 at the top.
+    pub fn grey16(width: usize, height: usize, values: impl IntoIterator<Item = f32>) -> Image {
+        Image {
+            width,
+            height,
+            pixels: Pixels::Direct(values.into_iter().map(|v| [v, v, v, 0.0, 0.0]).collect()),
+            grey: true,
+            max_value: 65535,
+            alpha: false,
+            premultiplied: false,
+        }
+    }
+
     /// The stored colour of pixel (x, y), row 0 at the top.
     #[inline]
     pub fn pixel(&self, x: usize, y: usize) -> Rgbft {
@@ -237,26 +250,14 @@ pub fn load(source: &ImageSource) -> Result<Arc<Image>, String> {
 fn from_function(width: u32, height: u32, f: &lang::function::Function) -> Image {
     let (w, h) = (width as usize, height as usize);
     let mut stack = Vec::new();
-    let mut pixels = Vec::with_capacity(w * h);
-    for i in 0..h {
-        let y = i as f64 / (h as f64 - 1.0);
-        for j in 0..w {
-            let x = j as f64 / (w as f64 - 1.0);
-            let v = f.eval(&[x, y, 0.0], &mut stack);
-            // Stored as POV-Ray's 16-bit grey: single precision, truncated.
-            let q = ((v.clamp(0.0, 1.0) as f32 * 65535.0) as u16) as f32 / 65535.0;
-            pixels.push([q, q, q, 0.0, 0.0]);
-        }
-    }
-    Image {
-        width: w,
-        height: h,
-        pixels: Pixels::Direct(pixels),
-        grey: true,
-        max_value: 65535,
-        alpha: false,
-        premultiplied: false,
-    }
+    let values = (0..h * w).map(|k| {
+        let x = (k % w) as f64 / (w as f64 - 1.0);
+        let y = (k / w) as f64 / (h as f64 - 1.0);
+        let v = f.eval(&[x, y, 0.0], &mut stack);
+        // Stored as POV-Ray's 16-bit grey: single precision, truncated.
+        ((v.clamp(0.0, 1.0) as f32 * 65535.0) as u16) as f32 / 65535.0
+    });
+    Image::grey16(w, h, values.collect::<Vec<_>>())
 }
 
 /// `palette` with an image_map's `filter` / `transmit` edits applied in order.

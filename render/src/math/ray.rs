@@ -36,6 +36,27 @@ impl Ray {
     }
 }
 
+/// The chord of a sphere along `origin + t * dir` (`dir` unit length), as POV-Ray's
+/// container and sweep tests compute it: `None` for a miss, a tangent ray, or a sphere
+/// wholly behind an origin outside it. The entry may be negative.
+pub fn sphere_chord(origin: Vec3, dir: Vec3, centre: Vec3, radius: f64) -> Option<(f64, f64)> {
+    // The tolerance these shapes share in POV-Ray's code.
+    const EPSILON: f64 = 1e-10;
+    let to_centre = centre - origin;
+    let oc2 = to_centre.dot(to_centre);
+    let closest = to_centre.dot(dir);
+    let r2 = radius * radius;
+    if oc2 >= r2 && closest < EPSILON {
+        return None;
+    }
+    let half2 = r2 - oc2 + closest * closest;
+    if half2 <= EPSILON {
+        return None;
+    }
+    let half = half2.sqrt();
+    Some((closest - half, closest + half))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -548,25 +548,10 @@ fn slab(o: Vec3, d: Vec3, lo: Vec3, hi: Vec3) -> Option<(f64, f64)> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::image::Pixels;
 
     /// A w×h grey image with heights from `f(x, row)`.
     fn field(w: usize, h: usize, f: impl Fn(usize, usize) -> f32, smooth: bool) -> HeightField {
-        let pixels = (0..w * h)
-            .map(|i| {
-                let v = f(i % w, i / w);
-                [v, v, v, 0.0, 0.0]
-            })
-            .collect();
-        let img = Image {
-            width: w,
-            height: h,
-            pixels: Pixels::Direct(pixels),
-            grey: true,
-            max_value: 65535,
-            alpha: false,
-            premultiplied: false,
-        };
+        let img = Image::grey16(w, h, (0..w * h).map(|i| f(i % w, i / w)));
         HeightField::new(&img, smooth, 0.0, true).unwrap()
     }
 

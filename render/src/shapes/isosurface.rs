@@ -426,19 +426,7 @@ pub(crate) fn box_span(
 
 /// The sphere container's chord along a unit-direction ray (entry may be negative).
 pub(crate) fn sphere_span(ray: &Ray, center: Vec3, radius: f64) -> Option<(f64, f64)> {
-    let to_centre = center - ray.origin;
-    let oc2 = to_centre.dot(to_centre);
-    let closest = to_centre.dot(ray.dir);
-    let r2 = radius * radius;
-    if oc2 >= r2 && closest < EPSILON {
-        return None;
-    }
-    let half2 = r2 - oc2 + closest * closest;
-    if half2 <= EPSILON {
-        return None;
-    }
-    let half = half2.sqrt();
-    Some((closest - half, closest + half))
+    crate::math::ray::sphere_chord(ray.origin, ray.dir, center, radius)
 }
 
 #[cfg(test)]

@@ -11,7 +11,6 @@ use crate::math::{Aabb, Ray, Vec3};
 use std::cell::RefCell;
 
 const TOLERANCE: f64 = 1e-7;
-const EPSILON: f64 = 1e-10;
 
 thread_local! {
     static ORBIT: RefCell<Vec<Q>> = const { RefCell::new(Vec::new()) };
@@ -92,7 +91,9 @@ impl Julia {
     }
 
     pub fn intersect(&self, ray: &Ray, out: &mut LocalHits) {
-        let Some((near, far)) = sphere_span(ray, self.radius) else {
+        let Some((near, far)) =
+            crate::math::ray::sphere_chord(ray.origin, ray.dir, Vec3::ZERO, self.radius)
+        else {
             return;
         };
         if far < TOLERANCE {
@@ -177,19 +178,6 @@ impl Julia {
     pub fn bounds(&self) -> Aabb {
         Aabb::new(Vec3::splat(-self.radius), Vec3::splat(self.radius))
     }
-}
-
-/// The bounding sphere's chord (POV-Ray's sphere test, centred at the origin).
-fn sphere_span(ray: &Ray, radius: f64) -> Option<(f64, f64)> {
-    let to_centre = -ray.origin;
-    let oc2 = to_centre.dot(to_centre);
-    let closest = to_centre.dot(ray.dir);
-    let r2 = radius * radius;
-    if oc2 >= r2 && closest < EPSILON {
-        return None;
-    }
-    let half2 = r2 - oc2 + closest * closest;
-    (half2 > EPSILON).then(|| (closest - half2.sqrt(), closest + half2.sqrt()))
 }
 
 #[cfg(test)]

@@ -209,23 +209,12 @@ fn solve_unit(c: &[f64], roots: &mut [f64; MAX_ORDER]) -> usize {
 /// `Intersect_Sphere` of the sweep: both crossings, unless the sphere is wholly behind
 /// an origin outside it.
 fn sphere_crossings(o: Vec3, d: Vec3, centre: Vec3, radius: f64) -> Option<[Crossing; 2]> {
-    let r2 = radius * radius;
-    let oc = centre - o;
-    let oc2 = oc.dot(oc);
-    let closest = oc.dot(d);
-    if oc2 >= r2 && closest < EPSILON {
-        return None;
-    }
-    let half2 = r2 - oc2 + closest * closest;
-    if half2 <= EPSILON {
-        return None;
-    }
-    let half = half2.sqrt();
+    let (near, far) = crate::math::ray::sphere_chord(o, d, centre, radius)?;
     let at = |t: f64| Crossing {
         t,
         normal: (o + d * t - centre) * (1.0 / radius),
     };
-    Some([at(closest - half), at(closest + half)])
+    Some([at(near), at(far)])
 }
 
 fn within(t: f64) -> bool {
