@@ -2,7 +2,7 @@
 //! renders to the same pixels with `--accel none`, `grid` and `bvh`.
 
 mod corpus_support;
-use corpus_support::{first_difference, manifest_scenes, parse_scene, pixels};
+use corpus_support::{check_manifest_scenes, first_difference, pixels};
 use render::accel::AccelKind;
 use render::{render, RenderOptions};
 
@@ -11,15 +11,7 @@ const H: u32 = 48;
 
 #[test]
 fn manifest_scenes_render_identically_with_every_accel() {
-    let mut failures = Vec::new();
-    for path in manifest_scenes() {
-        let scene = match parse_scene(&path, W, H) {
-            Ok(s) => s,
-            Err(e) => {
-                failures.push(e);
-                continue;
-            }
-        };
+    check_manifest_scenes(W, H, |scene| {
         let run = |accel| {
             let o = RenderOptions {
                 width: W,
@@ -28,19 +20,17 @@ fn manifest_scenes_render_identically_with_every_accel() {
                 accel,
                 ..RenderOptions::default()
             };
-            pixels(&render(&scene, &o).image, W, H)
+            pixels(&render(scene, &o).image, W, H)
         };
         let bvh = run(AccelKind::Bvh);
-        for accel in [AccelKind::Grid, AccelKind::None] {
-            if let Some((x, y)) = first_difference(&bvh, &run(accel), W) {
-                let name = path.display();
-                failures.push(format!(
-                    "{name} ({accel:?}): pixel {x},{y} differs from bvh"
-                ));
-            }
-        }
-    }
-    assert!(failures.is_empty(), "{}", failures.join("\n"));
+        [AccelKind::Grid, AccelKind::None]
+            .into_iter()
+            .filter_map(|accel| {
+                let (x, y) = first_difference(&bvh, &run(accel), W)?;
+                Some(format!("({accel:?}): pixel {x},{y} differs from bvh"))
+            })
+            .collect()
+    });
 }
 
 const CROWD: &str = "#version 3.7;

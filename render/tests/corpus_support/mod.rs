@@ -23,6 +23,26 @@ pub fn manifest_scenes() -> Vec<PathBuf> {
     paths
 }
 
+/// Parses every manifest scene for a `width`×`height` render and hands it to `check`,
+/// which names what differs; fails with every complaint (and parse failure) at once.
+pub fn check_manifest_scenes(
+    width: u32,
+    height: u32,
+    mut check: impl FnMut(&Scene) -> Vec<String>,
+) {
+    let mut failures = Vec::new();
+    for path in manifest_scenes() {
+        match parse_scene(&path, width, height) {
+            Ok(scene) => {
+                let name = path.display();
+                failures.extend(check(&scene).into_iter().map(|f| format!("{name} {f}")));
+            }
+            Err(e) => failures.push(e),
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
 /// Parses `path` for a `width`×`height` render, searching the scene's folder and POV-Ray's
 /// include folder (`POVRAY_INCLUDE` first) like the conformance suite does.
 pub fn parse_scene(path: &Path, width: u32, height: u32) -> Result<Scene, String> {
