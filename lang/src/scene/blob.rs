@@ -177,18 +177,13 @@ pub fn transform_component_textures(blob: &mut Blob, t: &Transform) {
 mod tests {
     use super::*;
     use crate::math::Vec3;
+    use crate::scene::test_error as error;
 
     fn blob(src: &str) -> Blob {
         match &super::super::test_scene(src).objects[0].shape {
             Shape::Blob(b) => (**b).clone(),
             s => panic!("{s:?}"),
         }
-    }
-
-    fn error(src: &str) -> String {
-        let out = crate::parse_str("t.pov", src, &Default::default());
-        assert!(out.scene.is_none(), "{src} parsed");
-        out.diagnostics.last().unwrap().message.clone()
     }
 
     #[test]

@@ -157,16 +157,7 @@ pub fn set_sturm(shape: &mut Shape, on: bool) {
 #[cfg(test)]
 mod tests {
     use crate::ast::{Shape, SplineKind};
-
-    fn shape(src: &str) -> Shape {
-        super::super::test_scene(src).objects[0].shape.clone()
-    }
-
-    fn error(src: &str) -> String {
-        let out = crate::parse_str("t.pov", src, &Default::default());
-        assert!(out.scene.is_none(), "{src} parsed");
-        out.diagnostics.last().unwrap().message.clone()
-    }
+    use crate::scene::{test_error as error, test_shape as shape};
 
     #[test]
     fn lathe_reads_spline_points_and_sturm() {

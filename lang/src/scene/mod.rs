@@ -278,3 +278,21 @@ pub(crate) fn test_scene(src: &str) -> Scene {
         None => panic!("{:?}", out.diagnostics.last().map(|d| &d.message)),
     }
 }
+
+/// The shape of the first object of `src`, for unit tests.
+#[cfg(test)]
+pub(crate) fn test_shape(src: &str) -> crate::ast::Shape {
+    test_scene(src).objects[0].shape.clone()
+}
+
+/// The last diagnostic of `src`, which must fail to parse, for unit tests.
+#[cfg(test)]
+pub(crate) fn test_error(src: &str) -> String {
+    let out = crate::parse_str("t.pov", src, &Default::default());
+    assert!(out.scene.is_none(), "{src} parsed");
+    out.diagnostics
+        .last()
+        .expect("a diagnostic")
+        .message
+        .clone()
+}

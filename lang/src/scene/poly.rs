@@ -117,16 +117,7 @@ fn term_index(order: u32, exps: [f64; 3]) -> Option<usize> {
 mod tests {
     use crate::ast::Shape;
     use crate::math::Vec3;
-
-    fn shape(src: &str) -> Shape {
-        super::super::test_scene(src).objects[0].shape.clone()
-    }
-
-    fn error(src: &str) -> String {
-        let out = crate::parse_str("t.pov", src, &Default::default());
-        assert!(out.scene.is_none(), "{src} parsed");
-        out.diagnostics.last().unwrap().message.clone()
-    }
+    use crate::scene::{test_error as error, test_shape as shape};
 
     #[test]
     fn quadric_keeps_its_four_groups() {

@@ -196,10 +196,7 @@ fn segments_meet(s: ((f64, f64), (f64, f64)), t: ((f64, f64), (f64, f64))) -> bo
 #[cfg(test)]
 mod tests {
     use crate::ast::Shape;
-
-    fn shape(src: &str) -> Shape {
-        super::super::test_scene(src).objects[0].shape.clone()
-    }
+    use crate::scene::test_shape as shape;
 
     fn triangles(s: &Shape) -> usize {
         match s {

@@ -19,16 +19,7 @@ fn normal(body: &str) -> Normal {
     s.objects[0].texture[0].normal.clone().expect("a normal")
 }
 
-/// The first error message of a scene that must fail.
-fn error(src: &str) -> String {
-    let out = crate::parse_str("t.pov", src, &Default::default());
-    assert!(out.scene.is_none(), "{src} parsed");
-    out.diagnostics
-        .last()
-        .expect("a diagnostic")
-        .message
-        .clone()
-}
+use crate::scene::test_error as error;
 
 #[test]
 fn simple_patterns_are_typed() {
