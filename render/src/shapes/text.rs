@@ -79,24 +79,38 @@ impl OutlineBuilder for Collect {
     }
 }
 
-/// Finds `name` as POV-Ray finds a font: as given, then in each library path.
+/// Finds `name` as POV-Ray finds a font: as given, then in each library path, and then
+/// the same again with `.ttf` and `.TTF` appended (its font extensions).
 pub fn find_font(name: &str, library: &[PathBuf]) -> Option<PathBuf> {
     let given = Path::new(name);
-    std::iter::once(given.to_path_buf())
-        .chain(
-            library
-                .iter()
-                .filter(|_| given.is_relative())
-                .map(|d| d.join(given)),
-        )
+    let dirs = || library.iter().filter(|_| given.is_relative());
+    ["", ".ttf", ".TTF"]
+        .into_iter()
+        .map(|ext| format!("{name}{ext}"))
+        .flat_map(|file| {
+            std::iter::once(PathBuf::from(&file)).chain(dirs().map(move |d| d.join(&file)))
+        })
         .find(|p| p.is_file())
+}
+
+/// The file of POV-Ray's built-in font `internal N`. POV-Ray compiles these four fonts
+/// into its binary; the same files ship in its include folder, where we read them.
+fn internal_font_file(id: i64) -> &'static str {
+    match id {
+        1 => "timrom.ttf",
+        2 => "cyrvetic.ttf",
+        3 => "crystal.ttf",
+        // POV-Ray falls back to its logo font for any other number.
+        _ => "povlogo.ttf",
+    }
 }
 
 impl Text {
     /// Reads the font and lays out the string; the message says why it cannot.
     pub fn load(t: &lang::ast::Text, library: &[PathBuf]) -> Result<Text, String> {
-        let Some(name) = &t.font else {
-            return Err("text with an internal font is not supported; skipped".into());
+        let name = match &t.font {
+            Some(name) => name.as_str(),
+            None => internal_font_file(t.internal_font.unwrap_or(0)),
         };
         let path =
             find_font(name, library).ok_or_else(|| format!("Cannot open font file '{name}'."))?;
