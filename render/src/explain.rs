@@ -2,9 +2,12 @@
 //! with a [`Recorder`] attached to the tracer, which notes every ray (kind, origin,
 //! direction, level, weight), what it hit (shape, source span, distance, normal), the ior
 //! change of refracted rays, each term's contribution to the colour and why recursion
-//! stopped. Without a recorder the tracer does none of this work.
+//! stopped. The terms of a ray add up to its colour: a ray through fog lists the fog as
+//! its last term and the terms before it as seen through the fog. Without a recorder the
+//! tracer does none of this work.
 
 use crate::colour::Rgb;
+use crate::fog::FogEffect;
 use crate::math::{Ray, Vec3};
 use crate::shapes::Hit;
 use crate::stats::RayKind;
@@ -42,6 +45,9 @@ pub struct RayNode {
     pub hit: Option<HitInfo>,
     /// Contributions to this ray's colour, in the order they were added.
     pub terms: Vec<Term>,
+    /// What the fogs on this ray's segment let through, when there are fogs: the terms
+    /// before the [`TermKind::Fog`] one are already multiplied by it.
+    pub fog: Option<Rgb>,
     pub children: Vec<RayNode>,
     pub end: End,
     pub colour: TraceColour,
@@ -108,6 +114,10 @@ pub enum TermKind {
     Transmitted,
     /// The reflected child ray of layer `layer`.
     Reflected { layer: usize },
+    /// The background or sky colour of a ray that hit nothing.
+    Background,
+    /// The colour the fogs add along the ray (all fogs of the scene together).
+    Fog,
 }
 
 /// Whether a light reached the point, and if not why.
@@ -158,6 +168,7 @@ impl Recorder {
             crossing: self.pending_crossing.take(),
             hit: None,
             terms: Vec::new(),
+            fog: None,
             children: Vec::new(),
             end: End::Shaded,
             colour: TraceColour::default(),
@@ -194,6 +205,26 @@ impl Recorder {
     pub(crate) fn term(&mut self, kind: TermKind, colour: Rgb) {
         if let Some(n) = self.current() {
             n.terms.push(Term { kind, colour });
+        }
+    }
+
+    /// The ray hit nothing and takes the background colour `bg`.
+    pub(crate) fn escaped(&mut self, bg: Rgb) {
+        self.stop(End::Escaped);
+        self.term(TermKind::Background, bg);
+    }
+
+    /// The ray's colour so far is seen through `fog`.
+    pub(crate) fn fog(&mut self, fog: FogEffect) {
+        if let Some(n) = self.current() {
+            for t in &mut n.terms {
+                t.colour *= fog.through;
+            }
+            n.fog = Some(fog.through);
+            n.terms.push(Term {
+                kind: TermKind::Fog,
+                colour: fog.added,
+            });
         }
     }
 
@@ -343,6 +374,14 @@ impl Shown<'_> {
                 }
                 TermKind::Transmitted => "transmitted".to_string(),
                 TermKind::Reflected { layer } => format!("reflected (layer {layer})"),
+                TermKind::Background => "background".to_string(),
+                TermKind::Fog => match n.fog {
+                    Some(through) => format!(
+                        "fog (the terms above are seen through it, x {})",
+                        rgb(through)
+                    ),
+                    None => "fog".to_string(),
+                },
             };
             writeln!(f, "{pad}  + {what}: {}", rgb(t.colour))?;
         }
@@ -437,6 +476,55 @@ mod tests {
         assert!(corner.hit.is_none());
         let text = explain(&s, &opts(), 20, 15).to_string();
         assert!(text.contains("hit sphere") && text.contains("entering: ior 1 -> 1.5"));
+    }
+
+    /// Checks that every ray's terms add up to its colour, and returns how many rays
+    /// listed a fog term.
+    fn terms_add_up(n: &RayNode) -> usize {
+        let sum = n.terms.iter().fold(Rgb::BLACK, |a, t| a + t.colour);
+        let c = n.colour.rgb;
+        let off = (sum.r - c.r)
+            .abs()
+            .max((sum.g - c.g).abs())
+            .max((sum.b - c.b).abs());
+        assert!(off < 1e-9, "{:?} ray: terms {sum:?}, colour {c:?}", n.kind);
+        let fogged = n.terms.iter().any(|t| t.kind == TermKind::Fog);
+        assert_eq!(fogged, n.fog.is_some());
+        n.children.iter().map(terms_add_up).sum::<usize>() + usize::from(fogged)
+    }
+
+    #[test]
+    fn fog_is_a_term_so_foggy_glass_adds_up() {
+        let text = "#version 3.7; global_settings { assumed_gamma 1 max_trace_level 6 }
+            camera { location <0, 1, -5> look_at <0, 0, 0> }
+            light_source { <3, 5, -5> rgb 1 }
+            background { rgb <0.1, 0.2, 0.6> }
+            fog { distance 8 rgb <0.8, 0.7, 0.6> }
+            fog { fog_type 2 distance 3 fog_offset 0 fog_alt 0.5 rgbf <0.5, 0.6, 0.9, 0.3> }
+            plane { y, -1 pigment { checker rgb 1, rgb <0.3, 0, 0> } finish { reflection 0.2 } }
+            sphere { 0, 1 pigment { rgbf <1, 1, 1, 0.9> } finish { reflection 0.1 }
+                     interior { ior 1.5 } }";
+        let s = scene(text);
+        let img = crate::render(&s, &opts()).image;
+        for (x, y) in [(20, 15), (22, 13), (5, 28), (2, 2)] {
+            let tree = explain(&s, &opts(), x, y);
+            let root = tree.root.as_ref().unwrap();
+            let fogged = terms_add_up(root);
+            assert!(fogged >= 1, "pixel {x},{y}: no fog term");
+            let p = img.get(x, y);
+            let c = tree.colour.rgb;
+            for (a, b) in [(c.r, p.r), (c.g, p.g), (c.b, p.b)] {
+                assert!((a - b as f64).abs() < 1e-6, "pixel {x},{y}: {c:?} vs {p:?}");
+            }
+        }
+        let ball = explain(&s, &opts(), 20, 15).root.unwrap();
+        assert!(ball.children.iter().any(|c| c.kind == RayKind::Refracted));
+        assert!(ball.children.iter().any(|c| c.kind == RayKind::Reflected));
+        let shown = explain(&s, &opts(), 20, 15).to_string();
+        assert!(
+            shown.contains("+ fog (the terms above are seen through it"),
+            "{shown}"
+        );
     }
 
     #[test]

@@ -14,6 +14,23 @@ const GROUND_FOG: i64 = 2;
 /// seen upwards then keeps a finite transmittance, as in POV-Ray.
 pub const MISS_DEPTH: f64 = 2.0e10;
 
+/// The fogs over one ray segment: what is behind them is seen multiplied by `through`,
+/// and they add `added` of their own colour.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FogEffect {
+    pub through: Rgb,
+    pub added: Rgb,
+}
+
+impl FogEffect {
+    pub fn apply(&self, c: TraceColour) -> TraceColour {
+        TraceColour {
+            rgb: self.added + self.through * c.rgb,
+            t: c.t * self.through.grey(),
+        }
+    }
+}
+
 /// One fog, ready for tracing.
 #[derive(Clone, Debug)]
 struct FogLayer {
@@ -71,21 +88,24 @@ impl Fogs {
     /// `c` as seen through the fogs over the first `depth` units of `ray` ([`MISS_DEPTH`]
     /// for a ray that escaped). Shadow rays (`shadow`) are only attenuated, not coloured.
     pub fn apply(&self, ray: &Ray, depth: f64, c: TraceColour, shadow: bool) -> TraceColour {
-        let mut att_sum = Rgb::WHITE;
-        let mut col_sum = Rgb::BLACK;
+        self.effect(ray, depth, shadow).apply(c)
+    }
+
+    /// What the fogs do over the first `depth` units of `ray`, as a filter and an added
+    /// colour (see [`Fogs::apply`]).
+    pub fn effect(&self, ray: &Ray, depth: f64, shadow: bool) -> FogEffect {
+        let mut through = Rgb::WHITE;
+        let mut added = Rgb::BLACK;
         for fog in &self.layers {
             let att = self.transmittance(fog, ray, depth).max(fog.colour.t);
             let rgb = Rgb::of(&fog.colour);
             let f = fog.colour.f;
-            att_sum *= rgb.map(|ch| att * ((1.0 - f) + f * ch));
+            through *= rgb.map(|ch| att * ((1.0 - f) + f * ch));
             if !shadow {
-                col_sum += rgb * (1.0 - att);
+                added += rgb * (1.0 - att);
             }
         }
-        TraceColour {
-            rgb: col_sum + att_sum * c.rgb,
-            t: c.t * att_sum.grey(),
-        }
+        FogEffect { through, added }
     }
 
     /// The fraction of light that crosses `width` units of `fog` along `ray`.

@@ -147,14 +147,17 @@ impl<'w> Tracer<'w> {
                 self.shade(&h, ray, &inner)
             }
             None => {
-                self.note(|r| r.stop(End::Escaped));
-                world.sky.colour(ray.dir, st.alpha_bg)
+                let bg = world.sky.colour(ray.dir, st.alpha_bg);
+                self.note(|r| r.escaped(bg.rgb));
+                bg
             }
         };
         if world.fogs.is_empty() || !world.is_hollow(&st.interiors) {
             return c;
         }
-        world.fogs.apply(ray, depth, c, false)
+        let fog = world.fogs.effect(ray, depth, false);
+        self.note(|r| r.fog(fog));
+        fog.apply(c)
     }
 
     /// Runs `f` on the `explain` recorder, if there is one.
