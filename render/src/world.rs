@@ -626,7 +626,11 @@ impl Builder {
         if let (Geometry::Blob(g), Shape::Blob(b)) = (&mut geom, &obj.shape) {
             material = self.blob_materials(g, b, material);
         }
-        let in_world = matches!(geom, Geometry::BicubicPatch(_));
+        let in_world = match &mut geom {
+            Geometry::BicubicPatch(_) => true,
+            Geometry::Box(b) => b.absorb(&obj.transform),
+            _ => false,
+        };
         let transform = (!obj.transform.is_identity() && !in_world).then_some(obj.transform);
         let mut leaf = Leaf::new(geom, transform, material, interior);
         leaf.double_illuminate = obj.flags.double_illuminate;

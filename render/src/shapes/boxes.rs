@@ -2,6 +2,7 @@
 
 use super::LocalHits;
 use crate::math::{Aabb, Ray, Vec3};
+use lang::math::Transform;
 
 const DEPTH_TOLERANCE: f64 = 1e-6;
 
@@ -20,6 +21,22 @@ fn axis_normal(axis: usize, sign: f64) -> Vec3 {
 }
 
 impl BoxShape {
+    /// Moves the corners by `t` when it only scales and translates, and says whether it
+    /// did. POV-Ray keeps such a box's corners in world space (a transform appears only
+    /// with the first rotation or shear), so boxes whose faces meet compute the very same
+    /// distances to them and the first one listed wins, without speckles.
+    pub fn absorb(&mut self, t: &Transform) -> bool {
+        let m = &t.m;
+        let sheared = (0..3).any(|i| (0..3).any(|j| i != j && m[i][j] != 0.0));
+        if sheared || (0..3).any(|i| m[i][3] != 0.0) || m[3][3] != 1.0 {
+            return false;
+        }
+        let (a, b) = (t.point(self.min), t.point(self.max));
+        self.min = a.min(b);
+        self.max = a.max(b);
+        true
+    }
+
     pub fn intersect(&self, ray: &Ray, out: &mut LocalHits) {
         let mut t_near = f64::NEG_INFINITY;
         let mut t_far = f64::INFINITY;

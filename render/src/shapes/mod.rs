@@ -25,6 +25,7 @@ pub mod plane;
 pub mod poly;
 pub mod prism;
 pub mod quadric;
+pub mod quadric_bounds;
 pub mod sor;
 pub mod sphere;
 pub mod spline2d;

@@ -201,7 +201,11 @@ impl Node {
             .fold(Aabb::INFINITE, |b, c| b.intersection(&c.bounds()));
         match self {
             Node::Leaf(mut l) => {
-                l.bounds = l.bounds.intersection(&bound);
+                let own = match l.inverse {
+                    false => super::quadric_bounds::clipped_quadric_bounds(&l, &clips),
+                    true => None,
+                };
+                l.bounds = own.unwrap_or(l.bounds).intersection(&bound);
                 l.clip.extend(clips);
                 Node::Leaf(l)
             }
