@@ -131,11 +131,12 @@ impl<'w> Tracer<'w> {
                     let c = layer.pigment.eval(piece.point);
                     through *= Rgb::of(&c) * c.f + Rgb::splat(c.t);
                     if int.caustics != 0.0 {
-                        // Fake caustics follow the layer's perturbed normal, as POV-Ray's do.
+                        // Fake caustics follow the layer's perturbed normal (of the side
+                        // facing back along the shadow ray), as POV-Ray's do.
                         let ln = layer
                             .normal
                             .as_ref()
-                            .map_or(n, |nf| nf.perturb(hit.normal, piece.point));
+                            .map_or(n, |nf| nf.perturb(n, piece.point));
                         through = through * (1.0 + ln.dot(ray.dir).abs().powf(int.caustics * 45.0));
                     }
                 }

@@ -5,6 +5,7 @@ mod cli_support;
 use cli_support::{pixel, Scratch, TINY_SCENE};
 
 const GLASS: &str = include_str!("data/explain_glass.pov");
+const FOG: &str = include_str!("data/explain_fog.pov");
 const SIZE: [&str; 2] = ["+W80", "+H60"];
 
 /// The linear colour on the tree's first line, `pixel X,Y: colour rgb <r, g, b> ...`.
@@ -47,8 +48,33 @@ fn the_tree_of_a_prism_pixel_shows_every_kind_of_ray() {
 
 #[test]
 fn the_tree_colour_is_the_rendered_pixel() {
-    let s = Scratch::new("explain-colour");
-    s.write("glass.pov", GLASS);
+    tree_matches_render(
+        "explain-colour",
+        GLASS,
+        &[(17, 27), (30, 25), (60, 35), (2, 2)],
+    );
+}
+
+#[test]
+fn foggy_pixels_list_the_fog_and_match_the_render() {
+    tree_matches_render("explain-fog", FOG, &[(40, 30), (44, 26), (10, 55), (3, 3)]);
+    let s = Scratch::new("explain-fog-term");
+    s.write("glass.pov", FOG);
+    let run = s.povrs(&["explain", "glass.pov", SIZE[0], SIZE[1], "--pixel", "40,30"]);
+    assert_eq!(run.code, Some(0), "{run:?}");
+    for part in [
+        "+ fog (the terms above are seen through it",
+        "+ background: ",
+        "refracted ray from",
+    ] {
+        assert!(run.stdout.contains(part), "no '{part}' in:\n{}", run.stdout);
+    }
+}
+
+/// Renders `scene` and checks that the tree of each pixel has the rendered colour.
+fn tree_matches_render(name: &str, scene: &str, pixels: &[(u32, usize)]) {
+    let s = Scratch::new(name);
+    s.write("glass.pov", scene);
     // File_Gamma=1.0 with assumed_gamma 1 writes the linear colours the tree shows.
     let args = [
         SIZE[0],
@@ -59,7 +85,7 @@ fn the_tree_colour_is_the_rendered_pixel() {
     ];
     let run = s.povrs(&args);
     assert_eq!(run.code, Some(0), "{run:?}");
-    for (x, y) in [(17, 27), (30, 25), (60, 35), (2, 2)] {
+    for &(x, y) in pixels {
         let at = format!("{x},{y}");
         let mut explain = vec!["explain", "--pixel", &at];
         explain.extend(args);

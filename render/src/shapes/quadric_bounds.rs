@@ -166,7 +166,13 @@ impl Extent {
     }
 
     /// Radii across axis `k` at its two clip ends, the larger of each pair kept.
-    fn across_at_ends(&mut self, k: usize, lo: &[f64; 3], hi: &[f64; 3], r: impl Fn(f64, usize) -> f64) {
+    fn across_at_ends(
+        &mut self,
+        k: usize,
+        lo: &[f64; 3],
+        hi: &[f64; 3],
+        r: impl Fn(f64, usize) -> f64,
+    ) {
         let (i, l) = others(k);
         self.across(i, r(lo[k], i).max(r(hi[k], i)));
         self.across(l, r(lo[k], l).max(r(hi[k], l)));
@@ -244,11 +250,17 @@ mod tests {
     fn a_clipped_cylinder_is_its_radius_wide_and_its_clip_long() {
         let cyl = quadric(Vec3::new(1.0, 0.0, 1.0), Vec3::ZERO, -1.0);
         let b = bounds_in(&cyl, clip());
-        assert_eq!(b, Aabb::new(Vec3::new(-1.0, -3.0, -1.0), Vec3::new(1.0, 2.0, 1.0)));
+        assert_eq!(
+            b,
+            Aabb::new(Vec3::new(-1.0, -3.0, -1.0), Vec3::new(1.0, 2.0, 1.0))
+        );
         // Moved by linear terms: (x - 2)² + z² = 1.
         let moved = quadric(Vec3::new(1.0, 0.0, 1.0), Vec3::new(-4.0, 0.0, 0.0), 3.0);
         let b = bounds_in(&moved, Aabb::new(Vec3::splat(-5.0), Vec3::splat(5.0)));
-        assert!((b.min.x - 1.0).abs() < 1e-12 && (b.max.x - 3.0).abs() < 1e-12, "{b:?}");
+        assert!(
+            (b.min.x - 1.0).abs() < 1e-12 && (b.max.x - 3.0).abs() < 1e-12,
+            "{b:?}"
+        );
         assert_eq!((b.min.y, b.max.y), (-5.0, 5.0));
     }
 
@@ -270,6 +282,9 @@ mod tests {
         assert_eq!((below.max.y, below.min.x), (2.0, -BOUND_HUGE / 2.0));
         let above = half_space(-Vec3::Y, 1.0);
         assert_eq!(above.min.y, -1.0);
-        assert_eq!(half_space(Vec3::new(1.0, 1.0, 0.0).normalize(), 1.0), Aabb::INFINITE);
+        assert_eq!(
+            half_space(Vec3::new(1.0, 1.0, 0.0).normalize(), 1.0),
+            Aabb::INFINITE
+        );
     }
 }
