@@ -149,8 +149,8 @@ impl Extent {
     fn normal_form(&mut self, sq: &[f64; 3], lin: &[f64; 3], j: f64, lo: &[f64; 3], hi: &[f64; 3]) {
         let [a, e, h] = *sq;
         if a > 0.0 && e > 0.0 && h > 0.0 && j < 0.0 {
-            for k in 0..3 {
-                self.across(k, (-j / sq[k]).sqrt());
+            for (k, s) in sq.iter().enumerate() {
+                self.across(k, (-j / s).sqrt());
             }
         }
         for k in 0..3 {
