@@ -87,6 +87,23 @@ mod tests {
     use super::*;
 
     #[test]
+    fn scales_and_translations_move_the_corners_rotations_do_not() {
+        let unit = || BoxShape {
+            min: Vec3::splat(-1.0),
+            max: Vec3::splat(1.0),
+        };
+        let mut b = unit();
+        let t = Transform::scale(Vec3::new(8.0, -0.25, 8.0))
+            .then(&Transform::translate(-0.25 * Vec3::Y));
+        assert!(b.absorb(&t));
+        assert_eq!(b.min, Vec3::new(-8.0, -0.5, -8.0));
+        assert_eq!(b.max, Vec3::new(8.0, 0.0, 8.0));
+        let mut r = unit();
+        assert!(!r.absorb(&Transform::rotate(Vec3::new(0.0, 30.0, 0.0))));
+        assert_eq!(r.max, Vec3::splat(1.0));
+    }
+
+    #[test]
     fn enters_and_leaves_through_faces() {
         let b = BoxShape {
             min: Vec3::splat(-1.0),
