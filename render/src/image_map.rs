@@ -124,6 +124,23 @@ impl ImageLookup {
         v.clamp(0.0, 1.0)
     }
 
+    /// `material_map`: which of `count` textures the image picks at `p` (imageutil.cpp
+    /// `material_map`): the pixel's palette index, or its red × 255 without a palette;
+    /// the first texture off a `once` image.
+    pub fn material(&self, p: Vec3, count: usize) -> usize {
+        let Some((x, y)) = self.map_pos(p) else {
+            return 0;
+        };
+        // As POV-Ray takes it: premultiplied colours stay so.
+        let s = self.sample(x, y);
+        let number = if s.index == -1 {
+            (s.c[0] * 255.0) as i64
+        } else {
+            i64::from(s.index)
+        };
+        material_number(number, count)
+    }
+
     /// `bump_map`: the normal `n` tilted by the slope of the image around `p`.
     pub fn bump(&self, p: Vec3, n: Vec3, amount: f64) -> Vec3 {
         let Some((mut x, mut y)) = self.map_pos(p) else {
@@ -339,6 +356,15 @@ impl ImageLookup {
     }
 }
 
+/// The texture a material number picks from `count`: numbers above `count` wrap modulo
+/// `count`, while `count` itself (and any number the list cannot reach) takes the last
+/// texture, as POV-Ray's walk along its texture list stops there; negative ones the first.
+fn material_number(number: i64, count: usize) -> usize {
+    let n = count.max(1) as i64;
+    let number = if number > n { number % n } else { number };
+    number.clamp(0, n - 1) as usize
+}
+
 /// One step of `bump_map`'s walk to a neighbour pixel, kept on the image.
 fn rewrap(v: f64, size: f64) -> f64 {
     if v < 0.0 {
@@ -462,6 +488,26 @@ mod tests {
         assert!((mid - 0.5).abs() < 1e-6, "{mid}");
         let cubic_weights: f64 = cubic(0.3).iter().sum();
         assert!((cubic_weights - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn material_numbers_wrap_as_pov_ray_walks_its_list() {
+        let picks: Vec<usize> = [-3, 0, 2, 4, 5, 6, 7, 13].map(|n| material_number(n, 5)).into();
+        assert_eq!(picks, [0, 0, 2, 4, 4, 1, 2, 3]);
+        assert_eq!(material_number(9, 1), 0);
+    }
+
+    #[test]
+    fn material_map_reads_red_of_an_image_without_palette() {
+        // Red 4 and 2 (of 255, with a margin for the truncation) in a 2×1 image: number
+        // 4 is the last of four textures, number 2 the third.
+        let px = |r: f32| [(r + 0.5) / 255.0, 0.9, 0.9, 0.0, 0.0];
+        let l = lookup(vec![px(4.0), px(2.0)], 2, 0, false);
+        assert_eq!(l.material(Vec3::new(0.25, 0.5, 0.0), 4), 3);
+        assert_eq!(l.material(Vec3::new(0.75, 0.5, 0.0), 4), 2);
+        assert_eq!(l.material(Vec3::new(0.25, 0.5, 0.0), 3), 1);
+        let once = lookup(vec![px(2.0)], 1, 0, true);
+        assert_eq!(once.material(Vec3::new(1.5, 0.5, 0.0), 4), 0);
     }
 
     #[test]

@@ -35,6 +35,9 @@ struct Patterned {
     lookup: Lookup,
     /// Blend-map entries (single-precision values); list patterns use 0, 1, 2 ….
     entries: Vec<(f64, Node)>,
+    /// `material_map`: the image picks an entry by its number (`ImageLookup::material`)
+    /// rather than through the blend map.
+    by_number: bool,
 }
 
 /// Most pieces a patterned texture resolves into; deeper blends merge into the last.
@@ -165,6 +168,10 @@ impl Node {
             Node::Patterned(pt) => pt,
         };
         let q = pt.lookup.point(p);
+        if let (true, PatternFn::Image(img)) = (pt.by_number, &pt.lookup.pattern) {
+            let i = img.material(q, pt.entries.len());
+            return pt.entries[i].1.resolve(q, weight, out);
+        }
         if let PatternFn::Average = pt.lookup.pattern {
             let weights = patterns::average_weights(pt.entries.iter().map(|(v, _)| *v));
             for (w, (_, node)) in weights.zip(&pt.entries) {
@@ -223,7 +230,8 @@ fn compile_patterned(
         let first = tp.map.first().map(|(_, t)| t).or(tp.list.first())?;
         return Some(compile_node(first, noise, warnings));
     };
-    let entries: Vec<(f64, Node)> = if lookup.pattern.is_discrete() {
+    let by_number = matches!(tp.pattern, ast::Pattern::MaterialMap(_));
+    let entries: Vec<(f64, Node)> = if by_number || lookup.pattern.is_discrete() {
         tp.list
             .iter()
             .enumerate()
@@ -238,7 +246,11 @@ fn compile_patterned(
     if entries.is_empty() {
         return None;
     }
-    Some(Node::Patterned(Box::new(Patterned { lookup, entries })))
+    Some(Node::Patterned(Box::new(Patterned {
+        lookup,
+        entries,
+        by_number,
+    })))
 }
 
 fn compile_layer(

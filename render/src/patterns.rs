@@ -219,9 +219,10 @@ impl Lookup {
             Pattern::PigmentPattern(pg) => {
                 PatternFn::PigmentPattern(Box::new(Pigment::compile(pg, noise, warnings)))
             }
-            Pattern::ImageMap(m) | Pattern::BumpMap(m) | Pattern::ImagePattern(m) => {
-                image_pattern(m, warnings)?
-            }
+            Pattern::ImageMap(m)
+            | Pattern::BumpMap(m)
+            | Pattern::ImagePattern(m)
+            | Pattern::MaterialMap(m) => image_pattern(m, warnings)?,
             Pattern::Object(obj) => match crate::world::object_node(obj) {
                 Some(node) => PatternFn::Object(Arc::new(node)),
                 // The object's own warning says why; the caller words the pattern's.

@@ -167,6 +167,15 @@ def main():
         rg.append(bytes(row))
     write_png("hills_rg.png", hw, hh, 2, 8, rg)
 
+    # Material numbers without a palette: material_map reads red × 255, so the cells' red
+    # values are the numbers 0..11 while green and blue vary (their grey is not the number).
+    mw, mh = 12, 8
+    numbers = [
+        bytes(c for x in range(mw) for c in ((x // 2 + 6 * (y // 4)) % 12, 40 * (x % 5), 200 - 20 * y))
+        for y in range(mh)
+    ]
+    write_png("materials.png", mw, mh, 2, 8, numbers)
+
     # Bumps: rings for bump_map.
     bw = 32
     rings = [
