@@ -14,7 +14,7 @@ mod pattern;
 mod surfaces;
 mod sweep;
 
-pub use mesh::{Mesh, MeshData, MeshFace, NO_INDEX};
+pub use mesh::{Mesh, MeshData, MeshFace, MeshUv, NO_INDEX};
 
 pub use blob::{Blob, BlobComponent, BlobShape};
 pub use surfaces::{

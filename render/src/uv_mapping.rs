@@ -1,5 +1,6 @@
-//! `uv_mapping`: the surface coordinates POV-Ray gives spheres, boxes and tori, at
-//! which a uv-mapped object's textures are looked up as the point (u, v, 0).
+//! `uv_mapping`: the surface coordinates POV-Ray gives spheres, boxes, tori and meshes
+//! (their faces' uv vectors), at which a uv-mapped object's textures are looked up as the
+//! point (u, v, 0).
 
 use crate::math::Vec3;
 use crate::shapes::node::Leaf;
@@ -10,7 +11,7 @@ use std::f64::consts::{PI, TAU};
 pub fn supported(geom: &Geometry) -> bool {
     matches!(
         geom,
-        Geometry::Sphere(_) | Geometry::Box(_) | Geometry::Torus(_)
+        Geometry::Sphere(_) | Geometry::Box(_) | Geometry::Torus(_) | Geometry::Mesh(_)
     )
 }
 
@@ -25,6 +26,10 @@ pub fn uv_point(leaf: &Leaf, p: Vec3) -> Option<Vec3> {
             cube(Vec3::new(d.x / size.x, d.y / size.y, d.z / size.z))
         }
         Geometry::Torus(t) => torus(local, t.major),
+        Geometry::Mesh(m) => {
+            let [u, v] = m.uv_at(local);
+            (u, v)
+        }
         _ => return None,
     };
     Some(Vec3::new(u, v, 0.0))

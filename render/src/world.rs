@@ -660,7 +660,7 @@ impl Builder {
                 self.materials.len() as u32 - 1
             })
             .collect();
-        Geometry::Mesh(Mesh::new(geometry, mesh.inside_vector, materials))
+        Geometry::Mesh(Mesh::new(geometry, mesh.inside_vector, materials).with_uv(mesh.uv.clone()))
     }
 
     /// Gives a blob with textured components a material per component (the blob's own for

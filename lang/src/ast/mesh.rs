@@ -34,6 +34,14 @@ pub struct MeshData {
     pub faces: Vec<MeshFace>,
 }
 
+/// The texture coordinates of a mesh's faces (`uv_vectors`, and `uv_indices` in mesh2):
+/// three indices into `vectors` per face, in the order of [`MeshData::faces`].
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MeshUv {
+    pub vectors: Vec<[f64; 2]>,
+    pub faces: Vec<[u32; 3]>,
+}
+
 #[derive(Clone, Debug)]
 pub struct Mesh {
     pub data: Arc<MeshData>,
@@ -43,4 +51,7 @@ pub struct Mesh {
     /// `inside_vector`: the direction of the ray whose crossings decide the inside.
     /// Without one the mesh is a patch with no inside.
     pub inside_vector: Option<Vec3>,
+    /// The faces' texture coordinates, shared by copies like `data`; `None` when the
+    /// mesh gives none (POV-Ray then puts every point at uv <0, 0>).
+    pub uv: Option<Arc<MeshUv>>,
 }

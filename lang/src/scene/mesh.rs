@@ -1,12 +1,11 @@
 //! `mesh { … }` and `mesh2 { … }`, read into [`ast::Mesh`]: shared vertex and normal
-//! arrays with indexed faces, and the per-face textures. Dropped on the way, with one
-//! warning each: `uv_vectors`/`uv_indices` (no UV mapping yet) and the second and third
-//! texture of a face.
+//! arrays with indexed faces, the faces' uv coordinates, and the per-face textures.
+//! Dropped on the way, with one warning each: the second and third texture of a face.
 
 use super::objects::{new_object, parse_object_mods};
 use super::texture::parse_texture;
 use super::tokens::{close, comma, eat_ident, expected, is_float_start, open, parse_int};
-use crate::ast::{Mesh, MeshData, MeshFace, Object, Shape, Texture, NO_INDEX};
+use crate::ast::{Mesh, MeshData, MeshFace, MeshUv, Object, Shape, Texture, NO_INDEX};
 use crate::math::Vec3;
 use crate::parser::{PResult, Parser, TokenKind, Value};
 use crate::source::Span;
@@ -34,6 +33,10 @@ struct MeshBuilder {
     /// form), so that faces naming the same texture share one entry.
     named: HashMap<Rc<str>, (u32, String)>,
     inside_vector: Option<Vec3>,
+    /// The faces' uv indices, one entry per face kept (POV-Ray's default is <0, 0>).
+    uv: MeshUv,
+    /// Whether any uv vector was given (else the mesh keeps none).
+    has_uv: bool,
 }
 
 impl MeshBuilder {
@@ -86,6 +89,7 @@ impl MeshBuilder {
             data: Arc::new(self.data),
             textures: self.textures,
             inside_vector: self.inside_vector,
+            uv: self.has_uv.then(|| Arc::new(self.uv)),
         };
         let mut obj = new_object(Shape::Mesh(Box::new(mesh)), span);
         parse_object_mods(p, &mut obj, kw)?;
@@ -153,19 +157,34 @@ fn parse_mesh_face(
             n[i] = mesh.normal(nonzero_normal(p, raw, at, "mesh"));
         }
     }
-    if p.eat_keyword("uv_vectors")? {
-        for i in 0..3 {
-            if i > 0 {
-                comma(p)?;
-            }
-            p.parse_vector()?;
-        }
-        p.warn("'uv_vectors' are not supported yet; ignored.", span);
-    }
+    let uv = parse_triangle_uv(p)?;
     let texture = parse_mesh_texture(p, mesh, span)?;
     close(p, kw)?;
+    let before = mesh.data.faces.len();
     mesh.face(v, smooth.then_some(n), texture);
+    if mesh.data.faces.len() > before {
+        mesh.has_uv |= uv.is_some();
+        let first = mesh.uv.vectors.len() as u32;
+        mesh.uv.vectors.extend(uv.unwrap_or_default());
+        mesh.uv.faces.push([first, first + 1, first + 2]);
+    }
     Ok(())
+}
+
+/// A mesh triangle's optional `uv_vectors A, B, C`.
+fn parse_triangle_uv(p: &mut Parser) -> PResult<Option<[[f64; 2]; 3]>> {
+    if !p.eat_keyword("uv_vectors")? {
+        return Ok(None);
+    }
+    let mut uv = [[0.0; 2]; 3];
+    for (i, item) in uv.iter_mut().enumerate() {
+        if i > 0 {
+            comma(p)?;
+        }
+        let v = p.parse_vector()?;
+        *item = [v.x, v.y];
+    }
+    Ok(Some(uv))
 }
 
 fn as_texture(v: &Value) -> Option<Texture> {
@@ -227,11 +246,16 @@ pub fn parse_mesh2(p: &mut Parser, span: Span) -> PResult<Object> {
     let (vertices, textures) = (mesh.data.vertices.len(), mesh.textures.len());
     let faces = parse_index_block(p, "face_indices", vertices, Some(textures))?;
     let mut normal_idx = None;
+    let mut uv_idx = None;
     loop {
         let at = p.peek()?.span;
         if p.eat_keyword("uv_indices")? {
-            parse_index_block(p, "uv_indices", uv_count.max(1), None)?;
-            p.warn("'uv_indices' are not supported yet; ignored.", at);
+            let idx = parse_index_block(p, "uv_indices", uv_count.max(1), None)?;
+            if idx.len() != faces.len() {
+                let msg = "Number of uv indices must equal number of faces.";
+                return Err(p.error(msg, at));
+            }
+            uv_idx = Some(idx.into_iter().map(|(i, _)| i).collect::<Vec<_>>());
         } else if p.eat_keyword("normal_indices")? {
             let normals = mesh.data.normals.len();
             let idx = parse_index_block(p, "normal_indices", normals, None)?;
@@ -250,9 +274,22 @@ pub fn parse_mesh2(p: &mut Parser, span: Span) -> PResult<Object> {
         None if normals == 0 => Vec::new(),
         None => return Err(p.error("Missing normal_indicies section in mesh2.", span)),
     };
+    let uv_idx = match uv_idx {
+        Some(uv) => uv,
+        None if uv_count == vertices => faces.iter().map(|&(f, _)| f).collect(),
+        None if uv_count <= 1 => vec![[0; 3]; faces.len()],
+        None => return Err(p.error("Missing uv_indicies section in mesh2.", span)),
+    };
+    if uv_count == 0 {
+        mesh.uv.vectors.push([0.0; 2]);
+    }
     mesh.data.faces.reserve(faces.len());
     for (i, &(f, tex)) in faces.iter().enumerate() {
+        let before = mesh.data.faces.len();
         mesh.face(f, normal_idx.get(i).copied(), tex);
+        if mesh.data.faces.len() > before {
+            mesh.uv.faces.push(uv_idx[i]);
+        }
     }
     mesh.finish(p, "mesh2", span)
 }
@@ -275,8 +312,10 @@ fn parse_mesh2_lists(p: &mut Parser, mesh: &mut MeshBuilder, span: Span) -> PRes
             })?;
             mesh.data.normals = list.into_iter().map(|n| single(n).normalize()).collect();
         } else if p.eat_keyword("uv_vectors")? {
-            uv_count = parse_vector_list(p, "uv_vectors", |_, v| Ok(v))?.len();
-            p.warn("'uv_vectors' are not supported yet; ignored.", at);
+            let list = parse_vector_list(p, "uv_vectors", |_, v| Ok(v))?;
+            uv_count = list.len();
+            mesh.has_uv = uv_count > 0;
+            mesh.uv.vectors = list.into_iter().map(|v| [v.x, v.y]).collect();
         } else if p.eat_keyword("texture_list")? {
             mesh.textures = parse_texture_list(p)?;
         } else {
@@ -408,6 +447,46 @@ mod tests {
             faces(src),
             [([0, 1, 2], NO_INDEX), ([1, 3, 2], NO_INDEX), ([0, 1, 2], 1)]
         );
+    }
+
+    fn uv(src: &str) -> Option<crate::ast::MeshUv> {
+        let s = super::super::test_scene(src);
+        let Shape::Mesh(m) = &s.objects[0].shape else {
+            panic!("not a mesh")
+        };
+        m.uv.as_deref().cloned()
+    }
+
+    #[test]
+    fn mesh_triangles_keep_their_uv_and_default_to_the_origin() {
+        let got = uv("mesh { triangle { 0, x, y uv_vectors <1, 2>, <3, 4>, 5 }
+                              triangle { 0, x, x*2 uv_vectors 0, 0, 0 } triangle { 0, y, z } }")
+        .unwrap();
+        let want = [[1.0, 2.0], [3.0, 4.0], [5.0, 5.0], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0]];
+        assert_eq!(got.vectors, want);
+        assert_eq!(got.faces, [[0, 1, 2], [3, 4, 5]]);
+        assert_eq!(uv("mesh { triangle { 0, x, y } }"), None);
+    }
+
+    #[test]
+    fn mesh2_uv_indices_or_the_face_indices_pick_uv_vectors() {
+        let head = "mesh2 { vertex_vectors { 3, 0, x, y }";
+        let by_index = uv(&format!(
+            "{head} uv_vectors {{ 2, <0, 1>, <1, 0> }} face_indices {{ 1, <0, 1, 2> }}
+             uv_indices {{ 1, <1, 0, 1> }} }}"
+        ))
+        .unwrap();
+        assert_eq!(by_index.faces, [[1, 0, 1]]);
+        let by_vertex = uv(&format!(
+            "{head} uv_vectors {{ 3, 0, x, y }} face_indices {{ 1, <2, 1, 0> }} }}"
+        ))
+        .unwrap();
+        assert_eq!(by_vertex.faces, [[2, 1, 0]]);
+        let src = format!("{head} uv_vectors {{ 2, 0, x }} face_indices {{ 1, <0, 1, 2> }} }}");
+        let out = crate::parse_str("t.pov", &src, &Default::default());
+        assert!(out.scene.is_none(), "{src} parsed");
+        let msg = &out.diagnostics.last().unwrap().message;
+        assert!(msg.contains("Missing uv_indicies"), "{msg}");
     }
 
     #[test]

@@ -9,7 +9,7 @@ use super::LocalHits;
 use crate::accel::bvh::{SlabRay, Tree};
 use crate::accel::BoxTests;
 use crate::math::{Aabb, Ray, Vec3};
-use lang::ast::{MeshData, NO_INDEX};
+use lang::ast::{MeshData, MeshUv, NO_INDEX};
 use std::sync::Arc;
 
 /// The shared part: the faces' vertex indices in the BVH's leaf order (so a leaf's
@@ -67,6 +67,25 @@ impl MeshGeometry {
     }
 }
 
+/// The distance of `p` from the plane of triangle a, b, c and its barycentric weights
+/// there, when the projection of `p` lies in the triangle (with POV-Ray's slop of 1e-5).
+fn barycentric(a: Vec3, b: Vec3, c: Vec3, p: Vec3) -> Option<(f64, [f64; 3])> {
+    let (e1, e2, q) = (b - a, c - a, p - a);
+    let n = e1.cross(e2);
+    let area2 = n.dot(n);
+    if area2 == 0.0 {
+        return None;
+    }
+    let wb = q.cross(e2).dot(n) / area2;
+    let wc = e1.cross(q).dot(n) / area2;
+    const SLOP: f64 = 1e-5;
+    if wb < -SLOP || wc < -SLOP || wb + wc > 1.0 + SLOP {
+        return None;
+    }
+    let d = q.dot(n).abs() / area2.sqrt();
+    Some((d, [1.0 - wb - wc, wb, wc]))
+}
+
 /// A face's exact box, tested before the face itself.
 #[inline]
 fn face_box(a: Vec3, b: Vec3, c: Vec3) -> Aabb {
@@ -79,6 +98,8 @@ pub struct Mesh {
     inside_vector: Option<Vec3>,
     /// The world material of each of the mesh's textures, by texture index.
     materials: Vec<u32>,
+    /// The faces' texture coordinates (`uv_mapping`); `None`: <0, 0> everywhere.
+    uv: Option<Arc<MeshUv>>,
 }
 
 const KEPT: usize = LocalHits::CAPACITY;
@@ -136,7 +157,57 @@ impl Mesh {
                 .filter(|v| v.length() > 0.0)
                 .map(Vec3::normalize),
             materials,
+            uv: None,
         }
+    }
+
+    /// The mesh with its faces' texture coordinates.
+    pub fn with_uv(mut self, uv: Option<Arc<MeshUv>>) -> Mesh {
+        self.uv = uv;
+        self
+    }
+
+    /// The texture coordinates at object-space point `p` on the surface (Mesh::UVCoord):
+    /// the face's three uv vectors weighted by the barycentric coordinates of `p`. The
+    /// face is found again by a point query, as hits do not carry it; off every face, and
+    /// for a mesh without coordinates, <0, 0>.
+    pub fn uv_at(&self, p: Vec3) -> [f64; 2] {
+        let Some(uv) = self.uv.as_deref() else {
+            return [0.0; 2];
+        };
+        let Some((face, w)) = self.face_at(p) else {
+            return [0.0; 2];
+        };
+        let corners = uv.faces.get(face as usize).copied().unwrap_or([0; 3]);
+        let at = |k: u32| uv.vectors.get(k as usize).copied().unwrap_or([0.0; 2]);
+        let [a, b, c] = corners.map(at);
+        [0, 1].map(|i| w[0] * a[i] + w[1] * b[i] + w[2] * c[i])
+    }
+
+    /// The face nearest `p` among those whose plane passes within a small tolerance of it
+    /// and whose triangle contains it, with the barycentric weights of its vertices.
+    fn face_at(&self, p: Vec3) -> Option<(u32, [f64; 3])> {
+        let g = &*self.geometry;
+        let eps = 1e-6 * (1.0 + p.abs().max_component());
+        // A ray through `p` only as long as the tolerance: it opens the boxes around `p`.
+        let dir = Vec3::new(0.6, 0.48, 0.64);
+        let ray = Ray::new(p - dir * eps, dir);
+        let r = SlabRay::new(&ray);
+        let mut boxes = BoxTests::default();
+        let mut best: Option<(f64, u32, [f64; 3])> = None;
+        g.tree.traverse(&ray, &r, 2.0 * eps, &mut boxes, |leaf, limit, _| {
+            for k in leaf {
+                let [a, b, c] = g.corners[k].map(|i| g.data.vertices[i as usize]);
+                let Some((d, w)) = barycentric(a, b, c, p) else {
+                    continue;
+                };
+                if d <= eps && best.is_none_or(|(bd, _, _)| d < bd) {
+                    best = Some((d, g.faces[k], w));
+                }
+            }
+            limit
+        });
+        best.map(|(_, f, w)| (f, w))
     }
 
     /// The nearest crossings, as many as [`LocalHits`] holds (a ray that crosses more
@@ -247,6 +318,31 @@ mod tests {
         assert!(!open.inside(centre) && open.is_patch());
         assert!(closed.inside(centre));
         assert!(!closed.inside(Vec3::new(2.0, 0.5, 0.5)));
+    }
+
+    #[test]
+    fn uv_is_interpolated_on_the_face_under_the_point() {
+        let data = MeshData {
+            vertices: vec![Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::new(1.0, 1.0, 0.0)],
+            faces: [[0, 1, 2], [1, 3, 2]]
+                .map(|vertices| MeshFace {
+                    vertices,
+                    normals: [NO_INDEX; 3],
+                    texture: NO_INDEX,
+                })
+                .into(),
+            ..MeshData::default()
+        };
+        let uv = MeshUv {
+            vectors: vec![[0.0, 0.0], [2.0, 0.0], [0.0, 4.0], [9.0, 9.0]],
+            faces: vec![[0, 1, 2], [3, 3, 3]],
+        };
+        let geometry = Arc::new(MeshGeometry::new(Arc::new(data)));
+        let mesh = Mesh::new(geometry, None, Vec::new()).with_uv(Some(Arc::new(uv)));
+        let [u, v] = mesh.uv_at(Vec3::new(0.25, 0.5, 0.0));
+        assert!((u - 0.5).abs() < 1e-12 && (v - 2.0).abs() < 1e-12, "{u} {v}");
+        assert_eq!(mesh.uv_at(Vec3::new(0.75, 0.75, 0.0)), [9.0, 9.0]);
+        assert_eq!(mesh.uv_at(Vec3::new(0.25, 0.5, 0.5)), [0.0, 0.0]);
     }
 
     #[test]
