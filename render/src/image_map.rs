@@ -492,7 +492,9 @@ mod tests {
 
     #[test]
     fn material_numbers_wrap_as_pov_ray_walks_its_list() {
-        let picks: Vec<usize> = [-3, 0, 2, 4, 5, 6, 7, 13].map(|n| material_number(n, 5)).into();
+        let picks: Vec<usize> = [-3, 0, 2, 4, 5, 6, 7, 13]
+            .map(|n| material_number(n, 5))
+            .into();
         assert_eq!(picks, [0, 0, 2, 4, 4, 1, 2, 3]);
         assert_eq!(material_number(9, 1), 0);
     }

@@ -462,7 +462,14 @@ mod tests {
         let got = uv("mesh { triangle { 0, x, y uv_vectors <1, 2>, <3, 4>, 5 }
                               triangle { 0, x, x*2 uv_vectors 0, 0, 0 } triangle { 0, y, z } }")
         .unwrap();
-        let want = [[1.0, 2.0], [3.0, 4.0], [5.0, 5.0], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0]];
+        let want = [
+            [1.0, 2.0],
+            [3.0, 4.0],
+            [5.0, 5.0],
+            [0.0, 0.0],
+            [0.0, 0.0],
+            [0.0, 0.0],
+        ];
         assert_eq!(got.vectors, want);
         assert_eq!(got.faces, [[0, 1, 2], [3, 4, 5]]);
         assert_eq!(uv("mesh { triangle { 0, x, y } }"), None);

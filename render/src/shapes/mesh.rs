@@ -195,18 +195,19 @@ impl Mesh {
         let r = SlabRay::new(&ray);
         let mut boxes = BoxTests::default();
         let mut best: Option<(f64, u32, [f64; 3])> = None;
-        g.tree.traverse(&ray, &r, 2.0 * eps, &mut boxes, |leaf, limit, _| {
-            for k in leaf {
-                let [a, b, c] = g.corners[k].map(|i| g.data.vertices[i as usize]);
-                let Some((d, w)) = barycentric(a, b, c, p) else {
-                    continue;
-                };
-                if d <= eps && best.is_none_or(|(bd, _, _)| d < bd) {
-                    best = Some((d, g.faces[k], w));
+        g.tree
+            .traverse(&ray, &r, 2.0 * eps, &mut boxes, |leaf, limit, _| {
+                for k in leaf {
+                    let [a, b, c] = g.corners[k].map(|i| g.data.vertices[i as usize]);
+                    let Some((d, w)) = barycentric(a, b, c, p) else {
+                        continue;
+                    };
+                    if d <= eps && best.is_none_or(|(bd, _, _)| d < bd) {
+                        best = Some((d, g.faces[k], w));
+                    }
                 }
-            }
-            limit
-        });
+                limit
+            });
         best.map(|(_, f, w)| (f, w))
     }
 
@@ -340,7 +341,10 @@ mod tests {
         let geometry = Arc::new(MeshGeometry::new(Arc::new(data)));
         let mesh = Mesh::new(geometry, None, Vec::new()).with_uv(Some(Arc::new(uv)));
         let [u, v] = mesh.uv_at(Vec3::new(0.25, 0.5, 0.0));
-        assert!((u - 0.5).abs() < 1e-12 && (v - 2.0).abs() < 1e-12, "{u} {v}");
+        assert!(
+            (u - 0.5).abs() < 1e-12 && (v - 2.0).abs() < 1e-12,
+            "{u} {v}"
+        );
         assert_eq!(mesh.uv_at(Vec3::new(0.75, 0.75, 0.0)), [9.0, 9.0]);
         assert_eq!(mesh.uv_at(Vec3::new(0.25, 0.5, 0.5)), [0.0, 0.0]);
     }
