@@ -53,34 +53,89 @@ const PUNCT1: [&str; 29] = [
 
 /// Tokenises `text` (file `file`).
 pub fn lex(file: FileId, text: &str) -> Lexed {
-    let mut lx = Lexer {
-        file,
-        src: text.as_bytes(),
-        text,
-        // A UTF-8 byte-order mark is not part of the scene.
-        pos: if text.starts_with('\u{feff}') { 3 } else { 0 },
-        names: FxHashMap::default(),
-    };
+    let mut cursor = Cursor::new(file, text);
     let mut tokens = Vec::with_capacity(text.len() / 4);
     loop {
-        match lx.token() {
-            Ok(Some(t)) => tokens.push(t),
-            Ok(None) => {
-                tokens.push(lx.eof(lx.pos));
-                return Lexed {
-                    tokens,
-                    error: None,
-                };
-            }
-            Err(e) => {
-                let at = e.span.map_or(lx.pos as u32, |s| s.start) as usize;
-                tokens.push(lx.eof(at));
-                return Lexed {
-                    tokens,
-                    error: Some(e),
-                };
-            }
+        if let Some(error) = cursor.lex_into(text, &mut tokens, usize::MAX) {
+            return Lexed { tokens, error };
         }
+    }
+}
+
+/// A lexer that can stop and resume: big files are lexed a chunk at a time as the
+/// interpreter reads them, so their tokens need not all be in memory at once.
+#[derive(Debug)]
+pub struct Cursor {
+    file: FileId,
+    pos: usize,
+    /// Identifier names met so far, so that equal names share one allocation.
+    names: FxHashMap<Rc<str>, ()>,
+    done: bool,
+}
+
+impl Cursor {
+    /// A cursor at the start of `text` (the text of file `file`).
+    pub fn new(file: FileId, text: &str) -> Cursor {
+        Cursor {
+            file,
+            // A UTF-8 byte-order mark is not part of the scene.
+            pos: if text.starts_with('\u{feff}') { 3 } else { 0 },
+            names: FxHashMap::default(),
+            done: false,
+        }
+    }
+
+    /// The file being lexed.
+    pub fn file(&self) -> FileId {
+        self.file
+    }
+
+    /// Whether the final `Eof` has been produced.
+    pub fn done(&self) -> bool {
+        self.done
+    }
+
+    /// Appends up to `max` tokens of `text` (the same text on every call) to `out`. At the
+    /// end of the file, or at a lexical error, it appends the `Eof` and returns the error
+    /// (`Some(None)` for a clean end); `None` means there is more to lex.
+    pub fn lex_into(
+        &mut self,
+        text: &str,
+        out: &mut Vec<Token>,
+        max: usize,
+    ) -> Option<Option<Box<Diagnostic>>> {
+        if self.done {
+            return Some(None);
+        }
+        let mut lx = Lexer {
+            file: self.file,
+            src: text.as_bytes(),
+            text,
+            pos: self.pos,
+            names: &mut self.names,
+        };
+        let mut n = 0;
+        let result = loop {
+            if n == max {
+                break None;
+            }
+            match lx.token() {
+                Ok(Some(t)) => out.push(t),
+                Ok(None) => {
+                    out.push(lx.eof(lx.pos));
+                    break Some(None);
+                }
+                Err(e) => {
+                    let at = e.span.map_or(lx.pos as u32, |s| s.start) as usize;
+                    out.push(lx.eof(at));
+                    break Some(Some(e));
+                }
+            }
+            n += 1;
+        };
+        self.pos = lx.pos;
+        self.done = result.is_some();
+        result
     }
 }
 
@@ -89,12 +144,12 @@ struct Lexer<'a> {
     src: &'a [u8],
     text: &'a str,
     pos: usize,
-    names: FxHashMap<&'a str, Rc<str>>,
+    names: &'a mut FxHashMap<Rc<str>, ()>,
 }
 
 type LResult<T> = Result<T, Box<Diagnostic>>;
 
-impl<'a> Lexer<'a> {
+impl Lexer<'_> {
     fn span(&self, start: usize, end: usize) -> Span {
         Span {
             file: self.file,
@@ -186,7 +241,11 @@ impl<'a> Lexer<'a> {
         if let Some(k) = reserved::lookup(w) {
             return TokenKind::Keyword(k);
         }
-        let name = self.names.entry(w).or_insert_with(|| Rc::from(w)).clone();
+        if let Some((name, _)) = self.names.get_key_value(w) {
+            return TokenKind::Ident(name.clone());
+        }
+        let name: Rc<str> = Rc::from(w);
+        self.names.insert(name.clone(), ());
         TokenKind::Ident(name)
     }
 
@@ -337,6 +396,22 @@ mod tests {
         let k = kinds(r#""a\"b\n" "\\""#);
         assert_eq!(k[0], TokenKind::Str(Rc::from(r#"a"b\n"#)));
         assert_eq!(k[1], TokenKind::Str(Rc::from(r#"\\"#)));
+    }
+
+    #[test]
+    fn lexing_in_chunks_gives_the_same_tokens() {
+        let text = "#declare A = <1, 2.5e1>; // c\n sphere { A, \"s\" } A 1.2.3";
+        let whole = lex(FileId(0), text);
+        let mut cursor = Cursor::new(FileId(0), text);
+        let mut out = Vec::new();
+        let error = loop {
+            if let Some(e) = cursor.lex_into(text, &mut out, 2) {
+                break e;
+            }
+        };
+        assert_eq!(out, whole.tokens);
+        assert_eq!(error, whole.error);
+        assert!(cursor.done() && cursor.lex_into(text, &mut out, 2) == Some(None));
     }
 
     #[test]

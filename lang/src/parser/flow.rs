@@ -48,6 +48,14 @@ impl Cond {
             Cond::For { .. } => "for",
         }
     }
+    /// Where a loop goes back to: tokens from there on must stay available.
+    pub fn resume_pos(&self) -> Option<usize> {
+        match self {
+            Cond::While { cond_pos, .. } => Some(*cond_pos),
+            Cond::For { body_pos, .. } => Some(*body_pos),
+            _ => None,
+        }
+    }
     fn breakable(&self) -> bool {
         !matches!(self, Cond::If { .. })
     }
@@ -69,27 +77,29 @@ impl Parser {
         open: Span,
         what: &str,
     ) -> PResult<&'static str> {
-        let f = self.stream.top();
         let mut depth = 0usize;
-        let mut i = f.pos;
-        while i + 1 < f.end {
-            if let (TokenKind::Punct("#"), TokenKind::Keyword(k)) =
-                (&f.tokens[i].kind, &f.tokens[i + 1].kind)
-            {
-                let k = *k;
-                if OPENERS.contains(&k) {
-                    depth += 1;
-                } else if depth == 0 && stops.contains(&k) {
-                    f.pos = i + 2;
-                    return Ok(k);
-                } else if k == "end" {
-                    depth = depth.saturating_sub(1);
+        let mut i = self.stream.top().pos;
+        let mut hash = false;
+        while let Some(t) = self.stream.top_token(i) {
+            i += 1;
+            match (&t.kind, hash) {
+                (TokenKind::Keyword(k), true) => {
+                    let k = *k;
+                    if OPENERS.contains(&k) {
+                        depth += 1;
+                    } else if depth == 0 && stops.contains(&k) {
+                        self.stream.top().pos = i;
+                        self.stream.settle();
+                        return Ok(k);
+                    } else if k == "end" {
+                        depth = depth.saturating_sub(1);
+                    }
+                    hash = false;
                 }
-                i += 2;
-            } else {
-                i += 1;
+                (kind, _) => hash = *kind == TokenKind::Punct("#"),
             }
         }
+        let f = self.stream.top();
         f.pos = f.end;
         Err(self.no_end(what, open))
     }
@@ -227,7 +237,12 @@ impl Parser {
     }
 
     fn while_test(&mut self, span: Span, cond_pos: usize) -> PResult<()> {
-        if self.paren_condition()? {
+        // The condition is read again at each pass: its tokens must not be dropped while
+        // it is read, before the loop is open.
+        let held = self.stream.hold.replace(cond_pos);
+        let c = self.paren_condition();
+        self.stream.hold = held;
+        if c? {
             self.push_cond(Cond::While { span, cond_pos });
         } else {
             self.skip_to(&["end"], span, "while")?;

@@ -85,10 +85,9 @@ impl Parser {
                 return Err(self.error(format!("Cannot open include file {name}: {e}."), t.span))
             }
         };
-        let (_, tokens, error) = self.stream.load(opened, path, text);
+        let body = self.stream.load_body(opened, path, text);
         self.symbols.push();
-        self.stream
-            .push_file(tokens, error, Some(ChainLink::Include { at }));
+        self.stream.push_file(body, Some(ChainLink::Include { at }));
         Ok(())
     }
 }

@@ -2,6 +2,7 @@
 //! (single identifiers by reference, anything else by value) and pushes the body tokens as
 //! a new frame. Nesting is limited so runaway recursion is an error, not a stack overflow.
 
+use super::body::Body;
 use super::stream::{Frame, FrameKind};
 use super::symbols::{Entry, Macro};
 use super::{PResult, Parser, MAX_MACRO_DEPTH};
@@ -56,12 +57,13 @@ impl Parser {
         let start = self.stream.top().pos;
         self.skip_to(&["end"], span, "macro")?;
         let f = self.stream.top();
+        let (tokens, start, end) = f.tokens.share(start, f.pos - 2);
         let m = Macro {
             name: name.clone(),
             params,
-            tokens: f.tokens.clone(),
+            tokens,
             start,
-            end: f.pos - 2,
+            end,
         };
         self.symbols.declare(name, Entry::Macro(Rc::new(m)));
         Ok(())
@@ -100,7 +102,7 @@ impl Parser {
             self.symbols.bind(p.clone(), a);
         }
         self.stream.frames.push(Frame {
-            tokens: m.tokens.clone(),
+            tokens: Body::Shared(m.tokens.clone()),
             pos: m.start,
             end: m.end,
             kind: FrameKind::Macro,

@@ -16,6 +16,7 @@
 //! (`MAX_MACRO_DEPTH`, `MAX_INCLUDE_DEPTH`, expression nesting); the driver runs the parser
 //! on a thread with a large stack so those limits, not the stack, end runaway input.
 
+mod body;
 mod builtins;
 mod colour;
 mod datetime;

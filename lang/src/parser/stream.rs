@@ -1,7 +1,8 @@
-//! The token source stack: files and macro bodies, each a position in a shared token
-//! vector. `fill` pulls raw tokens, carries out directives and macro calls it meets, and
+//! The token source stack: files and macro bodies, each a position in a [`Body`] of
+//! tokens. `fill` pulls raw tokens, carries out directives and macro calls it meets, and
 //! hands the first ordinary token to `peek`/`next`.
 
+use super::body::{self, Body};
 use super::flow::Cond;
 use super::{PResult, Parser};
 use crate::diag::{ChainLink, Diagnostic};
@@ -13,7 +14,8 @@ use std::rc::Rc;
 use std::time::{Duration, Instant};
 
 pub(crate) enum FrameKind {
-    /// An included (or the main) file; `error` is the lexical error its tokens stop at.
+    /// An included (or the main) file; `error` is the lexical error its tokens stop at
+    /// (a streamed body finds its own as it goes).
     File {
         error: Option<Box<Diagnostic>>,
     },
@@ -21,8 +23,9 @@ pub(crate) enum FrameKind {
 }
 
 pub(crate) struct Frame {
-    pub tokens: Tokens,
+    pub tokens: Body,
     pub pos: usize,
+    /// Index of the end of the body (`usize::MAX` while a streamed file's is unknown).
     pub end: usize,
     pub kind: FrameKind,
     /// How this frame was entered (absent for the main file).
@@ -43,6 +46,9 @@ pub struct Stream {
     deadline: Option<(Instant, Duration)>,
     ticks: u32,
     cache: HashMap<PathBuf, Lexed>,
+    /// A position of the top frame that must stay available though no open block holds
+    /// it yet (a `#while` condition being read).
+    pub(crate) hold: Option<usize>,
 }
 
 impl Stream {
@@ -59,10 +65,21 @@ impl Stream {
             deadline: timeout.map(|d| (Instant::now() + d, d)),
             ticks: 0,
             cache: HashMap::new(),
+            hold: None,
         };
-        let (tokens, error) = s.lex(main);
-        s.push_file(tokens, error, None);
+        let body = s.body(main);
+        s.push_file(body, None);
         s
+    }
+
+    /// A big file is streamed; a small one is lexed whole.
+    fn body(&self, id: FileId) -> (Body, Option<Box<Diagnostic>>) {
+        let text = &self.sources.get(id).text;
+        if text.len() >= body::STREAM_BYTES {
+            return (Body::streamed(lexer::Cursor::new(id, text)), None);
+        }
+        let (tokens, error) = self.lex(id);
+        (Body::Shared(tokens), error)
     }
 
     fn lex(&self, id: FileId) -> (Tokens, Option<Box<Diagnostic>>) {
@@ -78,6 +95,23 @@ impl Stream {
     }
     pub(crate) fn into_sources(self) -> SourceMap {
         self.sources
+    }
+
+    /// The body of an include file found at `path`, named `name` in messages: streamed if
+    /// it is big, else as [`Self::load`] gives it.
+    pub(crate) fn load_body(
+        &mut self,
+        name: String,
+        path: PathBuf,
+        text: String,
+    ) -> (Body, Option<Box<Diagnostic>>) {
+        if text.len() < body::STREAM_BYTES {
+            let (_, tokens, error) = self.load(name, path, text);
+            return (Body::Shared(tokens), error);
+        }
+        let file = crate::source::SourceFile::new(name, path, text);
+        let id = self.sources.add(file);
+        self.body(id)
     }
 
     /// Loads the tokens of a file found at `path`, named `name` in messages; a file read
@@ -99,22 +133,46 @@ impl Stream {
 
     pub(crate) fn push_file(
         &mut self,
-        tokens: Tokens,
-        error: Option<Box<Diagnostic>>,
+        (tokens, error): (Body, Option<Box<Diagnostic>>),
         link: Option<ChainLink>,
     ) {
-        let end = tokens.len() - 1; // the Eof token is not part of the body
         let own_table = link.is_some();
         let kind = FrameKind::File { error };
         self.frames.push(Frame {
             tokens,
             pos: 0,
-            end,
+            end: usize::MAX,
             kind,
             link,
             conds: Vec::new(),
             own_table,
         });
+        self.settle();
+    }
+
+    /// Makes the token at the top frame's position available (lexing a streamed file
+    /// further, and dropping what no open loop can go back to) and records the end of
+    /// the body once it is known. Every move of a position forward ends here, so
+    /// `raw_peek` can look without lexing.
+    pub(crate) fn settle(&mut self) {
+        let Some(f) = self.frames.last_mut() else {
+            return;
+        };
+        if f.pos < f.end && f.tokens.get(f.pos).is_none() {
+            let resume = f.conds.iter().filter_map(Cond::resume_pos);
+            let keep = resume.chain(self.hold).fold(f.pos, usize::min);
+            f.tokens.ensure(f.pos, Some(keep), &self.sources);
+        }
+        f.sync_end();
+    }
+
+    /// The token at index `i` of the top frame, lexing further without dropping any: for
+    /// scans ahead (skipping a false branch or a macro body).
+    pub(crate) fn top_token(&mut self, i: usize) -> Option<&Token> {
+        let f = self.frames.last_mut()?;
+        f.tokens.ensure(i, None, &self.sources);
+        f.sync_end();
+        f.tokens.get(i).filter(|_| i < f.end)
     }
 
     /// Nested include files currently open (the main file not counted).
@@ -201,12 +259,15 @@ impl Stream {
     /// The next raw token of the top frame, or `None` when that frame is exhausted.
     fn take_raw(&mut self) -> Option<Token> {
         let f = self.top();
-        if f.pos < f.end {
-            f.pos += 1;
-            Some(f.tokens[f.pos - 1].clone())
-        } else {
-            None
+        if f.pos >= f.end {
+            return None;
         }
+        let t = f.tokens.get(f.pos)?.clone();
+        f.pos += 1;
+        if f.tokens.get(f.pos).is_none() {
+            self.settle();
+        }
+        Some(t)
     }
 }
 
@@ -232,7 +293,16 @@ impl Parser {
     #[inline(never)]
     fn end_frame(&mut self) -> PResult<Option<Token>> {
         let f = self.stream.top();
-        let eof = f.tokens[f.end].clone();
+        let eof = f
+            .tokens
+            .get(f.end)
+            .expect("the end of a frame is lexed")
+            .clone();
+        if let Body::Streamed(s) = &mut f.tokens {
+            if let Some(e) = s.error.take() {
+                f.kind = FrameKind::File { error: Some(e) };
+            }
+        }
         if let FrameKind::File { error: Some(e) } = &mut f.kind {
             let mut e = e.clone();
             e.chain = self.stream.chain();
@@ -278,6 +348,16 @@ impl Parser {
                     }
                 },
                 _ => return Ok(t),
+            }
+        }
+    }
+}
+
+impl Frame {
+    fn sync_end(&mut self) {
+        if self.end == usize::MAX {
+            if let Some(end) = self.tokens.end() {
+                self.end = end;
             }
         }
     }

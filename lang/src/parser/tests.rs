@@ -480,3 +480,22 @@ fn a_parameter_that_ends_a_macro_body_passes_by_value() {
                #debug str(X, 0, 0) #debug str(M(M(M(2))), 0, 0)";
     assert_eq!(debug(src), "12");
 }
+
+/// A scene big enough to be streamed, with loops and a macro whose tokens straddle the
+/// lexer's chunks, gives the results a small one does.
+#[test]
+fn streamed_files_replay_loops_and_macros() {
+    let cond = "(I < 3) & (0".to_string() + &" + 1".repeat(20_000) + " > 0)";
+    let body = "#declare S = S + 1;\n".repeat(6_000);
+    let scene = format!(
+        "#declare S = 0; #declare I = 0;\n#while ({cond})\n{body}#declare I = I + 1;\n#end\n\
+         #macro M(A) A * 2 {filler} #end\n#for (J, 1, 2)\n{body}#end\n\
+         #debug str(M(S), 0, 0)\n",
+        filler = "+ 0 ".repeat(20_000)
+    );
+    let padded = format!("{scene}//{}\n", "x".repeat(super::body::STREAM_BYTES));
+    assert_eq!(debug(&scene), "60000");
+    assert_eq!(debug(&padded), "60000");
+    let bad = format!("{padded}#declare X = 1.2.3;");
+    assert!(error(&bad).contains("additional '.'"));
+}
