@@ -3,7 +3,7 @@
 
 use super::describe::COLOUR_KEYWORDS;
 use super::expr::Num;
-use super::symbols::Entry;
+use super::symbols::{Class, Entry};
 use super::{Array, PResult, Parser, Value};
 use crate::lexer::TokenKind;
 use crate::source::Span;
@@ -188,6 +188,9 @@ impl Parser {
                 .raw_peek()
                 .is_some_and(|t| t.kind == TokenKind::Punct(p))
         };
+        if !matches!(self.symbols.classify(n), Class::Other) {
+            return false;
+        }
         match self.symbols.get(n) {
             Some(Value::Array(a)) => {
                 let element = a.sample();

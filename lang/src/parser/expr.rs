@@ -3,6 +3,7 @@
 //! arithmetic levels; parentheses, function arguments and conditions parse the full grammar.
 
 use super::flow::EPSILON;
+use super::symbols::Class;
 use super::{PResult, Parser, Value};
 use crate::ast::Colour;
 use crate::lexer::TokenKind;
@@ -253,11 +254,10 @@ impl Parser {
     }
 
     fn parse_primary(&mut self) -> PResult<Num> {
-        let t = self.peek()?.clone();
-        match &t.kind {
+        match self.peek()?.kind {
             TokenKind::Float(v) => {
                 self.next()?;
-                Ok(Num::float(*v))
+                Ok(Num::float(v))
             }
             TokenKind::Punct("(") => {
                 self.next()?;
@@ -303,15 +303,18 @@ impl Parser {
 
     /// A declared identifier in a numeric expression.
     fn ident_numeric(&mut self) -> PResult<Num> {
+        self.peek()?;
+        let TokenKind::Ident(name) = &self.peeked().kind else {
+            unreachable!()
+        };
+        if let Class::Numeric(n) = self.symbols.classify(name) {
+            self.next()?;
+            return Ok(n);
+        }
         let TokenKind::Ident(name) = self.peek()?.kind.clone() else {
             unreachable!()
         };
         match self.symbols.get(&name) {
-            Some(v) if Num::from_value(v).is_some() => {
-                let n = Num::from_value(v);
-                self.next()?;
-                Ok(n.expect("checked"))
-            }
             Some(Value::Array(_)) => {
                 let at = self.peek()?.span;
                 let v = self.take_ident_value()?;

@@ -196,6 +196,10 @@ impl Parser {
         }
         Ok(self.stream.peeked.as_ref().expect("just filled"))
     }
+    /// The token the last `peek` returned, borrowed from the parser as a whole.
+    pub(crate) fn peeked(&self) -> &Token {
+        self.stream.peeked.as_ref().expect("peek was called")
+    }
     /// Consumes and returns the next token after directive expansion.
     #[allow(clippy::should_implement_trait)] // the name is the scene grammar's contract
     pub fn next(&mut self) -> PResult<Token> {

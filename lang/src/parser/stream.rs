@@ -4,6 +4,7 @@
 
 use super::body::{self, Body};
 use super::flow::Cond;
+use super::symbols::Class;
 use super::{PResult, Parser};
 use crate::diag::{ChainLink, Diagnostic};
 use crate::lexer::{self, Token, TokenKind, Tokens};
@@ -264,7 +265,7 @@ impl Stream {
         }
         let t = f.tokens.get(f.pos)?.clone();
         f.pos += 1;
-        if f.tokens.get(f.pos).is_none() {
+        if matches!(f.tokens, Body::Streamed(_)) && f.tokens.get(f.pos).is_none() {
             self.settle();
         }
         Some(t)
@@ -338,9 +339,9 @@ impl Parser {
             let t = self.raw()?;
             match &t.kind {
                 TokenKind::Punct("#") => self.directive(t.span)?,
-                TokenKind::Ident(name) => match self.symbols.get_macro(name) {
-                    Some(m) => self.invoke_macro(m, t.span)?,
-                    None => {
+                TokenKind::Ident(name) => match self.symbols.classify(name) {
+                    Class::Macro(m) => self.invoke_macro(m, t.span)?,
+                    _ => {
                         if !self.deprecated.is_empty() {
                             self.note_use(name, t.span);
                         }

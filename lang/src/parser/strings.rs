@@ -1,6 +1,7 @@
 //! String expressions: literals (escapes interpreted here, not in the lexer), string
 //! identifiers and the string functions `str vstr concat chr substr strupr strlwr`.
 
+use super::symbols::Class;
 use super::{PResult, Parser, Value};
 use crate::lexer::TokenKind;
 use crate::source::Span;
@@ -11,10 +12,12 @@ const STRING_FUNCTIONS: [&str; 8] = [
 
 /// Whether the next token starts a string expression.
 pub(super) fn starts_string(p: &mut Parser) -> PResult<bool> {
-    let kind = p.peek()?.kind.clone();
-    Ok(match &kind {
+    p.peek()?;
+    let p = &*p;
+    Ok(match &p.peeked().kind {
         TokenKind::Str(_) => true,
         TokenKind::Keyword(k) => STRING_FUNCTIONS.contains(k),
+        TokenKind::Ident(n) if !matches!(p.symbols.classify(n), Class::Other) => false,
         TokenKind::Ident(n) => match p.symbols.get(n) {
             Some(Value::Str(_)) => true,
             // An element of a string array; the whole array is not a string.

@@ -2,9 +2,11 @@
 //! and every included file pushes a table, lookups search from the innermost table out.
 //! Macro parameters passed by reference are `Entry::Ref`s to the caller's entry.
 
+use super::expr::Num;
 use super::value::Value;
 use crate::lexer::fxhash::FxHashMap;
 use crate::lexer::Tokens;
+use std::cell::RefCell;
 use std::rc::Rc;
 
 /// A recorded `#macro`: its parameters and the token range of its body.
@@ -35,24 +37,68 @@ pub enum Entry {
     },
 }
 
+/// What an identifier names, as far as the interpreter's hot paths need to know: whether
+/// to expand a macro, and a number's value. Everything else takes the general lookup.
+#[derive(Clone, Debug)]
+pub enum Class {
+    Undeclared,
+    Macro(Rc<Macro>),
+    Numeric(Num),
+    Other,
+}
+
 #[derive(Debug)]
 pub struct Symbols {
     tables: Vec<FxHashMap<Rc<str>, Entry>>,
+    /// The class of the identifier looked up last, keyed by its name's allocation: a token
+    /// is looked up several times on its way through the interpreter (macro? string?
+    /// number?), and the lexer gives equal names of a file one allocation. Every change
+    /// to the tables clears it.
+    memo: RefCell<Option<(Rc<str>, Class)>>,
 }
 
 impl Default for Symbols {
     fn default() -> Self {
         Symbols {
             tables: vec![FxHashMap::default()],
+            memo: RefCell::new(None),
         }
     }
 }
 
 impl Symbols {
+    /// The class of `name`, from the memo when `name` is the very string looked up last.
+    pub fn classify(&self, name: &str) -> Class {
+        if let Some((key, class)) = &*self.memo.borrow() {
+            if std::ptr::eq(key.as_ref(), name) {
+                return class.clone();
+            }
+        }
+        let Some((_, key, entry)) = self.find_below(self.tables.len(), name) else {
+            return Class::Undeclared;
+        };
+        let class = match entry {
+            Entry::Macro(m) => Class::Macro(m.clone()),
+            Entry::Value(v) => Num::from_value(v).map_or(Class::Other, Class::Numeric),
+            _ => Class::Other,
+        };
+        // A reference resolves to another name, which the memo's key could not stand for.
+        if std::ptr::eq(key.as_ref(), name) {
+            *self.memo.borrow_mut() = Some((key.clone(), class.clone()));
+        }
+        class
+    }
+
+    fn changed(&mut self) {
+        *self.memo.get_mut() = None;
+    }
+
     pub fn push(&mut self) {
+        self.changed();
         self.tables.push(FxHashMap::default());
     }
     pub fn pop(&mut self) {
+        self.changed();
         if self.tables.len() > 1 {
             self.tables.pop();
         }
@@ -132,15 +178,10 @@ impl Symbols {
 
     /// The value `name` has as seen from table `depth` (tables above it ignored).
     pub fn get_mut_at(&mut self, depth: usize, name: &str) -> Option<&mut Value> {
+        self.changed();
         let (t, n) = self.locate_below(depth + 1, name)?;
         match self.tables[t].get_mut(&n)? {
             Entry::Value(v) => Some(v),
-            _ => None,
-        }
-    }
-    pub fn get_macro(&self, name: &str) -> Option<Rc<Macro>> {
-        match self.entry(name)? {
-            Entry::Macro(m) => Some(m.clone()),
             _ => None,
         }
     }
@@ -153,6 +194,7 @@ impl Symbols {
     /// `#declare` as seen from table `depth`: a declaration whose value came from a macro
     /// call must not land in that call's table, which is still open when the value ends.
     pub fn declare_at(&mut self, depth: usize, name: Rc<str>, entry: Entry) {
+        self.changed();
         let (t, n) = self.locate_below(depth + 1, &name).unwrap_or((0, name));
         self.tables[t].insert(n, entry);
     }
@@ -165,6 +207,7 @@ impl Symbols {
 
     /// `#local` into table `depth` (see `declare_at`).
     pub fn local_at(&mut self, depth: usize, name: Rc<str>, entry: Entry) {
+        self.changed();
         let depth = depth.min(self.top());
         let (t, n) = self.resolve(depth, name.clone()).unwrap_or((depth, name));
         self.tables[t].insert(n, entry);
@@ -172,12 +215,14 @@ impl Symbols {
 
     /// Binds a macro parameter in the innermost table without writing through.
     pub fn bind(&mut self, name: Rc<str>, entry: Entry) {
+        self.changed();
         let top = self.top();
         self.tables[top].insert(name, entry);
     }
 
     /// `#undef`: removes the innermost entry called `name`; false when there is none.
     pub fn undef(&mut self, name: &str) -> bool {
+        self.changed();
         let tables = self.tables.iter_mut().rev();
         tables.into_iter().any(|t| t.remove(name).is_some())
     }
