@@ -55,6 +55,9 @@ pub struct Symbols {
     /// number?), and the lexer gives equal names of a file one allocation. Every change
     /// to the tables clears it.
     memo: RefCell<Option<(Rc<str>, Class)>>,
+    /// Emptied tables kept for reuse: a macro call pushes one, and allocating its hash
+    /// table anew each time costs as much as the bindings.
+    spare: Vec<FxHashMap<Rc<str>, Entry>>,
 }
 
 impl Default for Symbols {
@@ -62,6 +65,7 @@ impl Default for Symbols {
         Symbols {
             tables: vec![FxHashMap::default()],
             memo: RefCell::new(None),
+            spare: Vec::new(),
         }
     }
 }
@@ -95,12 +99,18 @@ impl Symbols {
 
     pub fn push(&mut self) {
         self.changed();
-        self.tables.push(FxHashMap::default());
+        self.tables.push(self.spare.pop().unwrap_or_default());
     }
     pub fn pop(&mut self) {
         self.changed();
         if self.tables.len() > 1 {
-            self.tables.pop();
+            if let Some(mut t) = self.tables.pop() {
+                // A table that grew big (an include's) is not worth keeping around.
+                if t.capacity() <= 64 && self.spare.len() < 64 {
+                    t.clear();
+                    self.spare.push(t);
+                }
+            }
         }
     }
     /// The index of the innermost table.
