@@ -16,6 +16,7 @@
 //! (`MAX_MACRO_DEPTH`, `MAX_INCLUDE_DEPTH`, expression nesting); the driver runs the parser
 //! on a thread with a large stack so those limits, not the stack, end runaway input.
 
+mod body;
 mod builtins;
 mod colour;
 mod datetime;
@@ -194,6 +195,10 @@ impl Parser {
             self.stream.peeked = Some(t);
         }
         Ok(self.stream.peeked.as_ref().expect("just filled"))
+    }
+    /// The token the last `peek` returned, borrowed from the parser as a whole.
+    pub(crate) fn peeked(&self) -> &Token {
+        self.stream.peeked.as_ref().expect("peek was called")
     }
     /// Consumes and returns the next token after directive expansion.
     #[allow(clippy::should_implement_trait)] // the name is the scene grammar's contract
