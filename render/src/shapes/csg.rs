@@ -4,7 +4,7 @@
 //! De Morgan: an inverted union is an intersection of inverted children, an inverted
 //! intersection a merge of inverted children.
 
-use super::node::{retain_from, Hit, Node};
+use super::node::{retain_from, Hit, Node, Region};
 use crate::math::{Aabb, Ray, Vec3};
 use crate::stats::{ShapeKind, Stats};
 
@@ -21,7 +21,21 @@ pub struct Csg {
     pub children: Vec<Node>,
     pub clip: Vec<Node>,
     pub bounds: Aabb,
+    /// Where the whole node's inside test can vary.
+    pub region: Region,
+    /// Each child's [`Node::region`], in child order.
+    regions: Vec<Region>,
 }
+
+/// The children a ray comes near, in child order; `None` past [`NEAR_CAPACITY`].
+struct Near {
+    index: [u32; NEAR_CAPACITY],
+    len: usize,
+}
+
+/// Rays meeting more children's regions than this test every child (still correct,
+/// only slower); a fixed array keeps the per-ray work allocation-free.
+const NEAR_CAPACITY: usize = 48;
 
 impl Csg {
     pub fn new(kind: CsgKind, children: Vec<Node>) -> Csg {
@@ -33,12 +47,70 @@ impl Csg {
                 .iter()
                 .fold(Aabb::EMPTY, |b, c| b.union(&c.bounds())),
         };
-        Csg {
+        let regions = children.iter().map(Node::region).collect();
+        let mut csg = Csg {
             kind,
             children,
             clip: Vec::new(),
             bounds,
+            region: Region::ANYWHERE,
+            regions,
+        };
+        csg.region = csg.clipped_region();
+        csg
+    }
+
+    /// Beyond all children's regions every child is constant, so this node is too;
+    /// clipping keeps a constant "outside" but makes "inside" vary.
+    pub(crate) fn clipped_region(&self) -> Region {
+        let bounds = self
+            .regions
+            .iter()
+            .fold(Aabb::EMPTY, |b, r| b.union(&r.bounds));
+        let outside = self.combine(self.regions.iter().map(|r| r.outside));
+        if (outside && !self.clip.is_empty()) || bounds.is_empty() {
+            return Region::ANYWHERE;
         }
+        Region { bounds, outside }
+    }
+
+    /// This node's inside from its children's.
+    fn combine(&self, mut inside: impl Iterator<Item = bool>) -> bool {
+        match self.kind {
+            CsgKind::Union | CsgKind::Merge => inside.any(|b| b),
+            CsgKind::Intersection => inside.all(|b| b),
+        }
+    }
+
+    /// The children whose inside may vary along `ray`. `Err(())` when a child the ray
+    /// stays away from already rules out every hit (outside a child of an intersection,
+    /// inside a child of a merge); `Ok(None)` when too many are near to list.
+    fn near(&self, ray: &Ray) -> Result<Option<Near>, ()> {
+        let mut near = Near {
+            index: [0; NEAR_CAPACITY],
+            len: 0,
+        };
+        let mut overflow = false;
+        for (i, r) in self.regions.iter().enumerate() {
+            if r.touched_by(ray) {
+                if near.len == NEAR_CAPACITY {
+                    overflow = true;
+                } else {
+                    near.index[near.len] = i as u32;
+                    near.len += 1;
+                }
+                continue;
+            }
+            let excludes = match self.kind {
+                CsgKind::Union => false,
+                CsgKind::Merge => r.outside,
+                CsgKind::Intersection => !r.outside,
+            };
+            if excludes {
+                return Err(());
+            }
+        }
+        Ok((!overflow).then_some(near))
     }
 
     pub fn hits<'w>(&'w self, ray: &Ray, stats: &mut Stats, out: &mut Vec<Hit<'w>>) {
@@ -46,29 +118,49 @@ impl Csg {
             return;
         }
         let start = out.len();
-        for (i, child) in self.children.iter().enumerate() {
-            let from = out.len();
-            child.hits(ray, stats, out);
-            let others = || {
-                self.children
-                    .iter()
-                    .enumerate()
-                    .filter(move |&(j, _)| j != i)
-            };
-            match self.kind {
-                CsgKind::Union => {}
-                CsgKind::Merge => {
-                    retain_from(out, from, |h| !others().any(|(_, c)| c.inside(h.point)))
-                }
-                CsgKind::Intersection => {
-                    retain_from(out, from, |h| others().all(|(_, c)| c.inside(h.point)))
-                }
+        match self.near(ray) {
+            Err(()) => {}
+            Ok(Some(near)) => {
+                let near = near.index[..near.len].iter().copied();
+                self.hits_among(near, ray, stats, out)
             }
+            Ok(None) => self.hits_among(0..self.children.len() as u32, ray, stats, out),
         }
         if !self.clip.is_empty() {
             retain_from(out, start, |h| self.clip.iter().all(|c| c.inside(h.point)));
         }
         stats.count_test(ShapeKind::Csg, out.len() > start);
+    }
+
+    /// The hits of children `near` (in child order), each kept or not by inside tests
+    /// against the other near children: the rest are constant along the ray, and
+    /// [`Csg::near`] found them harmless.
+    fn hits_among<'w>(
+        &'w self,
+        near: impl Iterator<Item = u32> + Clone,
+        ray: &Ray,
+        stats: &mut Stats,
+        out: &mut Vec<Hit<'w>>,
+    ) {
+        for i in near.clone() {
+            let from = out.len();
+            self.children[i as usize].hits(ray, stats, out);
+            if out.len() == from {
+                continue;
+            }
+            let others = || {
+                near.clone()
+                    .filter(move |&j| j != i)
+                    .map(|j| &self.children[j as usize])
+            };
+            match self.kind {
+                CsgKind::Union => {}
+                CsgKind::Merge => retain_from(out, from, |h| !others().any(|c| c.inside(h.point))),
+                CsgKind::Intersection => {
+                    retain_from(out, from, |h| others().all(|c| c.inside(h.point)))
+                }
+            }
+        }
     }
 
     pub fn inside(&self, p: Vec3) -> bool {

@@ -63,7 +63,11 @@ pub struct Leaf {
     /// `uv_mapping`: textures are looked up at the surface coordinates (`uv_mapping`).
     pub uv_mapping: bool,
     pub clip: Vec<Node>,
+    /// Conservative box around the inside (infinite when inverted).
     pub bounds: Aabb,
+    /// Conservative box around the surface: stays finite when the leaf is inverted, so
+    /// rays that miss it skip the intersection test.
+    pub surface: Aabb,
     /// Where the object was written (for `explain`).
     pub span: Option<Span>,
 }
@@ -93,6 +97,7 @@ impl Leaf {
             uv_mapping: false,
             clip: Vec::new(),
             bounds,
+            surface: bounds,
             span: None,
         }
     }
@@ -108,7 +113,7 @@ impl Leaf {
     }
 
     pub fn hits<'w>(&'w self, ray: &Ray, stats: &mut Stats, out: &mut Vec<Hit<'w>>) {
-        if !self.inverse && !self.bounds.hit(ray, f64::INFINITY) {
+        if !self.surface.hit(ray, f64::INFINITY) {
             return;
         }
         let mut local = LocalHits::default();
@@ -154,6 +159,60 @@ impl Leaf {
         };
         (self.geom.inside(q) != self.inverse) && self.clip.iter().all(|c| c.inside(p))
     }
+
+    /// Where [`Leaf::inside`] can vary. Only closed primitives whose inside lies within
+    /// their bounds qualify; an inverted one is constantly inside beyond its surface
+    /// unless clipping makes that vary.
+    fn region(&self) -> Region {
+        let closed = matches!(
+            self.geom,
+            Geometry::Sphere(_)
+                | Geometry::Box(_)
+                | Geometry::Cylinder(_)
+                | Geometry::Cone(_)
+                | Geometry::Torus(_)
+        );
+        match (closed, self.inverse) {
+            (true, false) => Region::within(self.bounds, false),
+            (true, true) if self.clip.is_empty() => Region::within(self.surface, true),
+            _ => Region::ANYWHERE,
+        }
+    }
+}
+
+/// Where a node's inside test can vary: outside `bounds` (padded against rounding) it
+/// is constantly `outside`. Lets CSG skip the children a ray never comes near.
+#[derive(Clone, Copy, Debug)]
+pub struct Region {
+    pub bounds: Aabb,
+    pub outside: bool,
+}
+
+impl Region {
+    pub const ANYWHERE: Region = Region {
+        bounds: Aabb::INFINITE,
+        outside: false,
+    };
+
+    /// `bounds` padded by a relative margin, so that points computed on the box's faces
+    /// (where inside tests may say yes) never fall outside it by rounding.
+    pub fn within(bounds: Aabb, outside: bool) -> Region {
+        if bounds.is_empty() || bounds.is_unbounded() {
+            return Region { bounds, outside };
+        }
+        let scale = bounds.min.abs().max(bounds.max.abs());
+        let pad = Vec3::splat(scale.x.max(scale.y).max(scale.z) * 1e-9 + 1e-9);
+        Region {
+            bounds: Aabb::new(bounds.min - pad, bounds.max + pad),
+            outside,
+        }
+    }
+
+    /// Whether the inside test can vary somewhere along `ray`.
+    #[inline]
+    pub fn touched_by(&self, ray: &Ray) -> bool {
+        self.bounds.is_unbounded() || self.bounds.hit(ray, f64::INFINITY)
+    }
 }
 
 impl Node {
@@ -176,6 +235,14 @@ impl Node {
         match self {
             Node::Leaf(l) => l.bounds,
             Node::Csg(c) => c.bounds,
+        }
+    }
+
+    /// Where [`Node::inside`] can vary.
+    pub fn region(&self) -> Region {
+        match self {
+            Node::Leaf(l) => l.region(),
+            Node::Csg(c) => c.region,
         }
     }
 
@@ -202,12 +269,14 @@ impl Node {
         match self {
             Node::Leaf(mut l) => {
                 l.bounds = l.bounds.intersection(&bound);
+                l.surface = l.surface.intersection(&bound);
                 l.clip.extend(clips);
                 Node::Leaf(l)
             }
             Node::Csg(mut c) => {
                 c.bounds = c.bounds.intersection(&bound);
                 c.clip.extend(clips);
+                c.region = c.clipped_region();
                 Node::Csg(c)
             }
         }
