@@ -5,6 +5,7 @@
 //! intersection a merge of inverted children.
 
 use super::node::{retain_from, Hit, Node, Region};
+use crate::accel::{BoxTests, Bvh};
 use crate::math::{Aabb, Ray, Vec3};
 use crate::stats::{ShapeKind, Stats};
 
@@ -25,12 +26,86 @@ pub struct Csg {
     pub region: Region,
     /// Each child's [`Node::region`], in child order.
     regions: Vec<Region>,
+    /// For many children: a hierarchy over their regions.
+    tree: Option<Box<ChildTree>>,
 }
 
-/// The children a ray comes near, in child order; `None` past [`NEAR_CAPACITY`].
+/// The children with bounded regions in a BVH, so that a ray finds the few it comes
+/// near without testing every child's box.
+#[derive(Clone, Debug)]
+struct ChildTree {
+    bvh: Bvh,
+    /// BVH item → child index.
+    bounded: Vec<u32>,
+    /// Children whose inside may vary anywhere: always near.
+    unbounded: Vec<u32>,
+    /// How many bounded children rule out every hit when the ray stays away from them.
+    excluders: usize,
+}
+
+/// Below this many children a linear scan of their boxes is as quick as a hierarchy.
+const TREE_MIN_CHILDREN: usize = 8;
+
+/// The children a ray comes near, in child order, unless they overflow the array.
 struct Near {
     index: [u32; NEAR_CAPACITY],
     len: usize,
+    overflow: bool,
+}
+
+impl Default for Near {
+    fn default() -> Near {
+        Near {
+            index: [0; NEAR_CAPACITY],
+            len: 0,
+            overflow: false,
+        }
+    }
+}
+
+impl Near {
+    fn push(&mut self, i: u32) {
+        if self.len == NEAR_CAPACITY {
+            self.overflow = true;
+        } else {
+            self.index[self.len] = i;
+            self.len += 1;
+        }
+    }
+}
+
+/// Whether a child the ray stays away from rules out every hit of a `kind` node.
+fn excludes(kind: CsgKind, r: &Region) -> bool {
+    match kind {
+        CsgKind::Union => false,
+        CsgKind::Merge => r.outside,
+        CsgKind::Intersection => !r.outside,
+    }
+}
+
+/// The BVH over the bounded ones of `regions`.
+fn tree(kind: CsgKind, regions: &[Region]) -> ChildTree {
+    let (unbounded, finite): (Vec<u32>, Vec<u32>) =
+        (0..regions.len() as u32).partition(|&i| regions[i as usize].bounds.is_unbounded());
+    // An empty region is never near: it stays out of the tree but may still exclude.
+    let excluders = finite
+        .iter()
+        .filter(|&&i| excludes(kind, &regions[i as usize]))
+        .count();
+    let bounded: Vec<u32> = finite
+        .into_iter()
+        .filter(|&i| !regions[i as usize].bounds.is_empty())
+        .collect();
+    let boxes: Vec<Aabb> = bounded
+        .iter()
+        .map(|&i| regions[i as usize].bounds)
+        .collect();
+    ChildTree {
+        bvh: Bvh::build(&boxes),
+        bounded,
+        unbounded,
+        excluders,
+    }
 }
 
 /// Rays meeting more children's regions than this test every child (still correct,
@@ -47,7 +122,8 @@ impl Csg {
                 .iter()
                 .fold(Aabb::EMPTY, |b, c| b.union(&c.bounds())),
         };
-        let regions = children.iter().map(Node::region).collect();
+        let regions: Vec<Region> = children.iter().map(Node::region).collect();
+        let tree = (children.len() >= TREE_MIN_CHILDREN).then(|| Box::new(tree(kind, &regions)));
         let mut csg = Csg {
             kind,
             children,
@@ -55,6 +131,7 @@ impl Csg {
             bounds,
             region: Region::ANYWHERE,
             regions,
+            tree,
         };
         csg.region = csg.clipped_region();
         csg
@@ -86,31 +163,42 @@ impl Csg {
     /// stays away from already rules out every hit (outside a child of an intersection,
     /// inside a child of a merge); `Ok(None)` when too many are near to list.
     fn near(&self, ray: &Ray) -> Result<Option<Near>, ()> {
-        let mut near = Near {
-            index: [0; NEAR_CAPACITY],
-            len: 0,
-        };
-        let mut overflow = false;
+        if let Some(tree) = &self.tree {
+            return self.near_in_tree(tree, ray);
+        }
+        let mut near = Near::default();
         for (i, r) in self.regions.iter().enumerate() {
             if r.touched_by(ray) {
-                if near.len == NEAR_CAPACITY {
-                    overflow = true;
-                } else {
-                    near.index[near.len] = i as u32;
-                    near.len += 1;
-                }
-                continue;
-            }
-            let excludes = match self.kind {
-                CsgKind::Union => false,
-                CsgKind::Merge => r.outside,
-                CsgKind::Intersection => !r.outside,
-            };
-            if excludes {
+                near.push(i as u32);
+            } else if excludes(self.kind, r) {
                 return Err(());
             }
         }
-        Ok((!overflow).then_some(near))
+        Ok((!near.overflow).then_some(near))
+    }
+
+    /// [`Csg::near`] through the children's BVH: the near bounded children it visits,
+    /// put back in child order, and an exclusion whenever an excluder was not visited.
+    fn near_in_tree(&self, tree: &ChildTree, ray: &Ray) -> Result<Option<Near>, ()> {
+        let mut near = Near::default();
+        tree.unbounded.iter().for_each(|&i| near.push(i));
+        let mut excluders = 0;
+        let mut boxes = BoxTests::default();
+        tree.bvh
+            .traverse(ray, f64::INFINITY, &mut boxes, |item, limit| {
+                let i = tree.bounded[item as usize];
+                excluders += usize::from(excludes(self.kind, &self.regions[i as usize]));
+                near.push(i);
+                limit
+            });
+        if excluders < tree.excluders {
+            return Err(());
+        }
+        if near.overflow {
+            return Ok(None);
+        }
+        near.index[..near.len].sort_unstable();
+        Ok(Some(near))
     }
 
     pub fn hits<'w>(&'w self, ray: &Ray, stats: &mut Stats, out: &mut Vec<Hit<'w>>) {
@@ -227,6 +315,77 @@ mod tests {
         );
         let diff = vec![ball(0.0), ball(1.0).invert()];
         assert_eq!(distances(CsgKind::Intersection, diff), [9.0, 10.0]);
+    }
+
+    /// Every child's hits kept by inside tests against all other children: what
+    /// [`Csg::hits`] must find however it narrows the children down.
+    fn brute_force(csg: &Csg, ray: &Ray) -> Vec<f64> {
+        let mut t = Vec::new();
+        for (i, c) in csg.children.iter().enumerate() {
+            let mut own = Vec::new();
+            c.hits(ray, &mut Stats::default(), &mut own);
+            let mut others = csg.children.iter().enumerate().filter(|&(j, _)| j != i);
+            for h in own {
+                let keep = match csg.kind {
+                    CsgKind::Union => true,
+                    CsgKind::Merge => !others.clone().any(|(_, o)| o.inside(h.point)),
+                    CsgKind::Intersection => others.all(|(_, o)| o.inside(h.point)),
+                };
+                if keep {
+                    t.push(h.t);
+                }
+                others = csg.children.iter().enumerate().filter(|&(j, _)| j != i);
+            }
+        }
+        t.sort_by(f64::total_cmp);
+        t
+    }
+
+    #[test]
+    fn many_children_through_the_tree_match_brute_force() {
+        let slab = Node::Leaf(Box::new(Leaf::new(
+            Geometry::Box(crate::shapes::boxes::BoxShape {
+                min: Vec3::new(-5.0, -0.5, -5.0),
+                max: Vec3::new(5.0, 0.5, 5.0),
+            }),
+            None,
+            0,
+            0,
+        )));
+        let holes = || {
+            (0..30).map(|k| {
+                let centre = Vec3::new(k as f64 * 0.3 - 4.5, 0.5, (k % 5) as f64 - 2.0);
+                let g = Geometry::Sphere(Sphere {
+                    centre,
+                    radius: 0.4,
+                });
+                Node::Leaf(Box::new(Leaf::new(g, None, 0, 0)))
+            })
+        };
+        let difference = std::iter::once(slab.clone())
+            .chain(holes().map(Node::invert))
+            .collect();
+        let merged = std::iter::once(slab).chain(holes()).collect();
+        let kinds = [
+            (CsgKind::Intersection, difference),
+            (CsgKind::Merge, merged),
+        ];
+        let mut seen = 0;
+        for (kind, children) in kinds {
+            let csg = Csg::new(kind, children);
+            assert!(csg.tree.is_some());
+            for k in 0..400 {
+                let (x, z) = ((k % 20) as f64 * 0.5 - 5.0, (k / 20) as f64 * 0.3 - 3.0);
+                let ray = Ray::new(Vec3::new(x, 3.0, z), Vec3::new(0.1, -1.0, 0.05));
+                let mut out = Vec::new();
+                csg.hits(&ray, &mut Stats::default(), &mut out);
+                let mut t: Vec<f64> = out.iter().map(|h| h.t).collect();
+                t.sort_by(f64::total_cmp);
+                assert_eq!(t, brute_force(&csg, &ray), "{kind:?}, ray {k}");
+                seen += t.len();
+            }
+        }
+        assert!(seen > 500, "too few hits to mean anything: {seen}");
     }
 
     #[test]
