@@ -353,7 +353,7 @@ impl World {
                 return limit;
             }
             scratch.clear();
-            obj.node.hits(ray, stats, scratch);
+            obj.node.hits_in_bounds(ray, stats, scratch);
             let mut limit = limit;
             for h in scratch.iter() {
                 if h.t >= min_t && h.t < limit {

@@ -205,6 +205,16 @@ impl Csg {
         if self.bounds.is_empty() || !self.bounds.hit(ray, f64::INFINITY) {
             return;
         }
+        self.hits_in_bounds(ray, stats, out);
+    }
+
+    /// [`Csg::hits`] for a ray known to meet `self.bounds`.
+    pub(crate) fn hits_in_bounds<'w>(
+        &'w self,
+        ray: &Ray,
+        stats: &mut Stats,
+        out: &mut Vec<Hit<'w>>,
+    ) {
         let start = out.len();
         match self.near(ray) {
             Err(()) => {}

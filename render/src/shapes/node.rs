@@ -116,6 +116,17 @@ impl Leaf {
         if !self.surface.hit(ray, f64::INFINITY) {
             return;
         }
+        self.hits_unchecked(ray, stats, out);
+    }
+
+    /// [`Leaf::hits`] for a ray known to meet `self.bounds`.
+    fn hits_in_bounds<'w>(&'w self, ray: &Ray, stats: &mut Stats, out: &mut Vec<Hit<'w>>) {
+        if self.surface == self.bounds || self.surface.hit(ray, f64::INFINITY) {
+            self.hits_unchecked(ray, stats, out);
+        }
+    }
+
+    fn hits_unchecked<'w>(&'w self, ray: &Ray, stats: &mut Stats, out: &mut Vec<Hit<'w>>) {
         let mut local = LocalHits::default();
         let scale = match &self.transform {
             Some(t) => {
@@ -221,6 +232,16 @@ impl Node {
         match self {
             Node::Leaf(l) => l.hits(ray, stats, out),
             Node::Csg(c) => c.hits(ray, stats, out),
+        }
+    }
+
+    /// [`Node::hits`] for a caller that has already found that the ray meets
+    /// [`Node::bounds`] (a BVH over them) or that they are unbounded: the test is not
+    /// repeated.
+    pub fn hits_in_bounds<'w>(&'w self, ray: &Ray, stats: &mut Stats, out: &mut Vec<Hit<'w>>) {
+        match self {
+            Node::Leaf(l) => l.hits_in_bounds(ray, stats, out),
+            Node::Csg(c) => c.hits_in_bounds(ray, stats, out),
         }
     }
 
