@@ -334,17 +334,21 @@ mod tests {
         for (i, c) in csg.children.iter().enumerate() {
             let mut own = Vec::new();
             c.hits(ray, &mut Stats::default(), &mut own);
-            let mut others = csg.children.iter().enumerate().filter(|&(j, _)| j != i);
+            let others = || {
+                csg.children
+                    .iter()
+                    .enumerate()
+                    .filter(move |&(j, _)| j != i)
+            };
             for h in own {
                 let keep = match csg.kind {
                     CsgKind::Union => true,
-                    CsgKind::Merge => !others.clone().any(|(_, o)| o.inside(h.point)),
-                    CsgKind::Intersection => others.all(|(_, o)| o.inside(h.point)),
+                    CsgKind::Merge => !others().any(|(_, o)| o.inside(h.point)),
+                    CsgKind::Intersection => others().all(|(_, o)| o.inside(h.point)),
                 };
                 if keep {
                     t.push(h.t);
                 }
-                others = csg.children.iter().enumerate().filter(|&(j, _)| j != i);
             }
         }
         t.sort_by(f64::total_cmp);
