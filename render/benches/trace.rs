@@ -1,7 +1,8 @@
 //! Micro-benchmarks of the tracer's inner loops (`cargo bench -p povrs-render`): one ray
 //! against each kind of primitive, BVH build over a million triangles, and BVH traversal
-//! of primary (coherent) and scattered (incoherent) rays through that mesh. Throughputs
-//! are printed per item: triangles for the build, rays for the traversal.
+//! of primary (coherent) and scattered (incoherent) rays through that mesh, finding the
+//! nearest hit. Throughputs are printed per item: triangles for the build, rays for the
+//! traversal.
 
 use divan::counter::ItemsCount;
 use divan::{black_box, Bencher};
@@ -132,14 +133,16 @@ fn bvh_build_1m_triangles(b: Bencher) {
         .bench(|| MeshGeometry::new(data.clone()));
 }
 
+/// The nearest-hit query a render makes for a mesh outside CSG.
 fn traverse(b: Bencher, rays: Vec<Ray>) {
     let mesh = big_mesh();
     b.counter(ItemsCount::new(rays.len())).bench(|| {
         let mut n = 0;
         for r in &rays {
-            let mut out = LocalHits::default();
-            mesh.intersect(black_box(r), &mut out);
-            n += out.len;
+            n += usize::from(
+                mesh.nearest(black_box(r), f64::INFINITY, |_| true)
+                    .is_some(),
+            );
         }
         n
     });
@@ -149,9 +152,13 @@ fn traverse(b: Bencher, rays: Vec<Ray>) {
 /// path down the tree, so the nodes they visit stay in cache.
 #[divan::bench]
 fn bvh_primary_rays_1m_mesh(b: Bencher) {
+    traverse(b, primary_rays());
+}
+
+fn primary_rays() -> Vec<Ray> {
     let origin = Vec3::new(0.0, 0.0, -5.0);
     let side = 128;
-    let rays = (0..side * side)
+    (0..side * side)
         .map(|i| {
             let (x, y) = ((i % side) as f64, (i / side) as f64);
             let target = Vec3::new(
@@ -161,8 +168,24 @@ fn bvh_primary_rays_1m_mesh(b: Bencher) {
             );
             Ray::new(origin, (target - origin).normalize())
         })
-        .collect();
-    traverse(b, rays);
+        .collect()
+}
+
+/// The primary rays again, listing every crossing (up to [`LocalHits::CAPACITY`]), as
+/// CSG and `inside_vector` need: the traversal limit never shrinks.
+#[divan::bench]
+fn bvh_primary_rays_1m_mesh_all_crossings(b: Bencher) {
+    let mesh = big_mesh();
+    let rays = primary_rays();
+    b.counter(ItemsCount::new(rays.len())).bench(|| {
+        let mut n = 0;
+        for r in &rays {
+            let mut out = LocalHits::default();
+            mesh.intersect(black_box(r), &mut out);
+            n += out.len;
+        }
+        n
+    });
 }
 
 /// Rays in scattered directions from scattered points, as after a diffuse bounce.

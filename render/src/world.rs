@@ -352,16 +352,13 @@ impl World {
             if !vis.sees(&obj.flags) || !obj.admits(ray, stats, scratch) {
                 return limit;
             }
-            scratch.clear();
-            obj.node.hits(ray, stats, scratch);
-            let mut limit = limit;
-            for h in scratch.iter() {
-                if h.t >= min_t && h.t < limit {
-                    limit = h.t;
-                    *best = Some(*h);
+            match obj.node.nearest(ray, min_t, limit, stats, scratch) {
+                Some(h) => {
+                    *best = Some(h);
+                    h.t
                 }
+                None => limit,
             }
-            limit
         };
         let mut limit = max_t;
         for &i in &self.unbounded {

@@ -44,15 +44,12 @@ impl MeshGeometry {
     }
 
     /// Distance and barycentric (u, v) of the ray's hit with the face at leaf position
-    /// `k`, when the ray meets its box before `limit`.
+    /// `k`, if it is before `limit`. (Testing the face's box first cost more than the
+    /// triangle test it saved.)
     #[inline]
-    fn face_hit(&self, k: usize, ray: &Ray, r: &SlabRay, limit: f64) -> Option<(f64, f64, f64)> {
+    fn face_hit(&self, k: usize, ray: &Ray, limit: f64) -> Option<(f64, f64, f64)> {
         let [a, b, c] = self.corners[k].map(|i| self.data.vertices[i as usize]);
-        let bounds = face_box(a, b, c);
-        if !r.hits(bounds.min.to_array(), bounds.max.to_array(), limit) {
-            return None;
-        }
-        hit(a, b - a, c - a, ray)
+        hit(a, b - a, c - a, ray).filter(|h| h.0 <= limit)
     }
 
     fn normal(&self, i: u32, u: f64, v: f64) -> Vec3 {
@@ -149,19 +146,55 @@ impl Mesh {
         g.tree
             .traverse(ray, &r, f64::INFINITY, &mut boxes, |leaf, _, _| {
                 for k in leaf {
-                    if let Some((t, u, v)) = g.face_hit(k, ray, &r, near.limit()) {
+                    if let Some((t, u, v)) = g.face_hit(k, ray, near.limit()) {
                         near.insert((t, g.faces[k], u, v));
                     }
                 }
                 near.limit()
             });
         for &(t, face, u, v) in &near.hits[..near.len] {
-            let texture = g.data.faces[face as usize].texture;
-            let material = match texture {
-                NO_INDEX => NO_INDEX,
-                k => self.materials[k as usize],
-            };
-            out.push_material(t, g.normal(face, u, v), material);
+            out.push_material(t, g.normal(face, u, v), self.material(face));
+        }
+    }
+
+    /// The nearest crossing whose distance `accept`s, as (distance, normal, material):
+    /// the hit [`Mesh::intersect`]'s list would give first among those accepted, but
+    /// found with the traversal limit shrinking to it, so farther subtrees are skipped.
+    /// `cull` bounds the accepted distances from above (it may be loose).
+    pub fn nearest(
+        &self,
+        ray: &Ray,
+        cull: f64,
+        accept: impl Fn(f64) -> bool,
+    ) -> Option<(f64, Vec3, u32)> {
+        let g = &*self.geometry;
+        let mut best: Option<(f64, u32, f64, f64)> = None;
+        let r = SlabRay::new(ray);
+        g.tree
+            .traverse(ray, &r, cull, &mut BoxTests::default(), |leaf, limit, _| {
+                let mut limit = limit;
+                for k in leaf {
+                    let Some((t, u, v)) = g.face_hit(k, ray, limit) else {
+                        continue;
+                    };
+                    let face = g.faces[k];
+                    let nearer = best.is_none_or(|b| (t, face) < (b.0, b.1));
+                    if nearer && accept(t) {
+                        best = Some((t, face, u, v));
+                        limit = t;
+                    }
+                }
+                limit
+            });
+        let (t, face, u, v) = best?;
+        Some((t, g.normal(face, u, v), self.material(face)))
+    }
+
+    /// The world material of face `face`, [`NO_INDEX`] for the object's own.
+    fn material(&self, face: u32) -> u32 {
+        match self.geometry.data.faces[face as usize].texture {
+            NO_INDEX => NO_INDEX,
+            k => self.materials[k as usize],
         }
     }
 
@@ -178,7 +211,7 @@ impl Mesh {
         g.tree
             .traverse(&ray, &r, f64::INFINITY, &mut boxes, |leaf, limit, _| {
                 for k in leaf {
-                    crossings += g.face_hit(k, &ray, &r, limit).is_some() as u32;
+                    crossings += g.face_hit(k, &ray, limit).is_some() as u32;
                 }
                 limit
             });

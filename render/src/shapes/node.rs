@@ -126,25 +126,58 @@ impl Leaf {
         };
         stats.count_test(self.geom.kind(), local.len > 0);
         for i in 0..local.len {
-            let t = local.t[i] / scale;
-            let n = match &self.transform {
-                Some(tr) => tr.normal(local.n[i]),
-                None => local.n[i],
-            };
-            let point = ray.at(t);
-            if self.clip.iter().all(|c| c.inside(point)) {
-                out.push(Hit {
-                    t,
-                    point,
-                    normal: n.normalize(),
-                    leaf: self,
-                    material: match local.material[i] {
-                        NO_INDEX => self.material,
-                        own => own,
-                    },
-                });
+            let hit = self.world_hit(ray, local.t[i] / scale, local.n[i], local.material[i]);
+            if self.clip.iter().all(|c| c.inside(hit.point)) {
+                out.push(hit);
             }
         }
+    }
+
+    /// The hit at world distance `t` with object-space normal `n` and local material.
+    fn world_hit<'w>(&'w self, ray: &Ray, t: f64, n: Vec3, material: u32) -> Hit<'w> {
+        let n = match &self.transform {
+            Some(tr) => tr.normal(n),
+            None => n,
+        };
+        Hit {
+            t,
+            point: ray.at(t),
+            normal: n.normalize(),
+            leaf: self,
+            material: match material {
+                NO_INDEX => self.material,
+                own => own,
+            },
+        }
+    }
+
+    /// [`Node::nearest`] for an unclipped mesh, whose traversal culls by the nearest
+    /// hit so far; `None` for other leaves.
+    fn mesh_nearest<'w>(
+        &'w self,
+        ray: &Ray,
+        min_t: f64,
+        max_t: f64,
+        stats: &mut Stats,
+    ) -> Option<Option<Hit<'w>>> {
+        let Geometry::Mesh(mesh) = &self.geom else {
+            return None;
+        };
+        if !self.clip.is_empty() {
+            return None;
+        }
+        if !self.inverse && !self.bounds.hit(ray, f64::INFINITY) {
+            return Some(None);
+        }
+        let (oray, scale) = match &self.transform {
+            Some(t) => ray.to_object(t),
+            None => (*ray, 1.0),
+        };
+        // Loosened so that rounding in the division below never culls an accepted hit.
+        let cull = max_t * scale * (1.0 + 1e-9);
+        let found = mesh.nearest(&oray, cull, |t| (min_t..max_t).contains(&(t / scale)));
+        stats.count_test(self.geom.kind(), found.is_some());
+        Some(found.map(|(t, n, material)| self.world_hit(ray, t / scale, n, material)))
     }
 
     pub fn inside(&self, p: Vec3) -> bool {
@@ -163,6 +196,33 @@ impl Node {
             Node::Leaf(l) => l.hits(ray, stats, out),
             Node::Csg(c) => c.hits(ray, stats, out),
         }
+    }
+
+    /// The nearest of [`Node::hits`]' hits with distance in `[min_t, max_t)` (the first
+    /// listed among equally near ones). `scratch` holds the hits of shapes that cannot
+    /// find their nearest hit directly.
+    pub fn nearest<'w>(
+        &'w self,
+        ray: &Ray,
+        min_t: f64,
+        max_t: f64,
+        stats: &mut Stats,
+        scratch: &mut Vec<Hit<'w>>,
+    ) -> Option<Hit<'w>> {
+        if let Node::Leaf(l) = self {
+            if let Some(found) = l.mesh_nearest(ray, min_t, max_t, stats) {
+                return found;
+            }
+        }
+        scratch.clear();
+        self.hits(ray, stats, scratch);
+        let mut best: Option<Hit<'w>> = None;
+        for h in scratch.iter() {
+            if h.t >= min_t && h.t < best.map_or(max_t, |b| b.t) {
+                best = Some(*h);
+            }
+        }
+        best
     }
 
     pub fn inside(&self, p: Vec3) -> bool {
