@@ -271,6 +271,30 @@ mod tests {
         assert_eq!(hits.material[0], NO_INDEX);
     }
 
+    /// The nearest accepted hit is the first accepted one of the full list, and the
+    /// traversal cut-off does not lose it.
+    #[test]
+    fn nearest_is_the_first_accepted_crossing() {
+        let mesh = Mesh::new(Arc::new(MeshGeometry::new(cube())), None, Vec::new());
+        for k in 0..40 {
+            let f = k as f64;
+            let (x, y) = ((f * 0.37) % 1.0 - 0.5, (f * 0.61) % 1.0 - 0.5);
+            let dir = Vec3::new(x * 0.3, y * 0.3, 1.0);
+            let ray = Ray::new(Vec3::new(0.5, 0.5, -2.0), dir);
+            let mut all = LocalHits::default();
+            mesh.intersect(&ray, &mut all);
+            let ts = &all.t[..all.len];
+            let first = mesh.nearest(&ray, f64::INFINITY, |_| true).map(|h| h.0);
+            assert_eq!(first, ts.first().copied(), "ray {k}");
+            let past = mesh
+                .nearest(&ray, f64::INFINITY, |t| t > ts[0])
+                .map(|h| h.0);
+            let second = ts.iter().find(|&&t| t > ts[0]).copied();
+            assert_eq!(past, second, "ray {k}");
+            assert_eq!(mesh.nearest(&ray, ts[0] * 0.5, |_| true), None, "ray {k}");
+        }
+    }
+
     #[test]
     fn inside_needs_an_inside_vector() {
         let g = Arc::new(MeshGeometry::new(cube()));

@@ -209,7 +209,7 @@ impl Cut {
     #[inline]
     fn goes_left(&self, p: &Prim) -> bool {
         let x = (p.bounds.centroid2(self.axis) - self.lo) * self.scale;
-        !(x >= self.bin as f32)
+        x < self.bin as f32 || x.is_nan()
     }
 }
 

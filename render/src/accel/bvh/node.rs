@@ -170,21 +170,6 @@ impl SlabRay {
             near: [inv.x, inv.y, inv.z].map(|i| usize::from(i.is_sign_negative())),
         }
     }
-
-    /// Whether the ray meets the box `lo`..`hi` between 0 and `limit`: the same answer
-    /// as [`Aabb::hit`], without its branches.
-    #[inline(always)]
-    pub fn hits(&self, lo: [f64; 3], hi: [f64; 3], limit: f64) -> bool {
-        let planes = [lo, hi];
-        let (mut t0, mut t1) = (0.0f64, limit);
-        for a in 0..3 {
-            let tn = (planes[self.near[a]][a] - self.origin[a]) * self.inv_dir[a];
-            let tf = (planes[1 - self.near[a]][a] - self.origin[a]) * self.inv_dir[a];
-            t0 = if tn > t0 { tn } else { t0 };
-            t1 = if tf < t1 { tf } else { t1 };
-        }
-        t0 <= t1
-    }
 }
 
 #[cfg(test)]
@@ -202,32 +187,6 @@ mod tests {
         }
         assert_eq!(b.b[1][2], f32::INFINITY);
         assert_eq!(std::mem::size_of::<Node>(), 64);
-    }
-
-    #[test]
-    fn branch_free_test_agrees_with_the_slab_test() {
-        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut next = move |n: u64| {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state % n) as f64 - (n / 2) as f64
-        };
-        for _ in 0..20_000 {
-            // Small integer coordinates, so that rays often run along box planes.
-            let (a, b) = (next(5), next(5));
-            let lo = Vec3::new(a.min(b), next(5), next(5));
-            let hi = Vec3::new(a.max(b), lo.y + next(3).abs(), lo.z + next(3).abs());
-            let dir = Vec3::new(next(3), next(3), next(3));
-            if dir.length() == 0.0 {
-                continue;
-            }
-            let ray = Ray::new(Vec3::new(next(7), next(7), next(7)), dir);
-            let limit = [f64::INFINITY, 2.0, 0.5][next(3).abs() as usize % 3];
-            let want = Aabb::new(lo, hi).hit(&ray, limit);
-            let got = SlabRay::new(&ray).hits(lo.to_array(), hi.to_array(), limit);
-            assert_eq!(got, want, "{lo:?} {hi:?} {ray:?} {limit}");
-        }
     }
 
     #[test]
