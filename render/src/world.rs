@@ -346,35 +346,73 @@ impl World {
         stats: &mut Stats,
         scratch: &mut Vec<Hit<'w>>,
     ) -> Option<Hit<'w>> {
-        let mut best: Option<Hit<'w>> = None;
-        let mut test = |index: u32, limit: f64, best: &mut Option<Hit<'w>>| -> f64 {
+        let mut best = Nearest::new(min_t, max_t);
+        let mut test = |index: u32, best: &mut Nearest<'w>| -> f64 {
             let obj = &self.objects[index as usize];
-            if !vis.sees(&obj.flags) || !obj.admits(ray, stats, scratch) {
-                return limit;
+            if vis.sees(&obj.flags) && obj.admits(ray, stats, scratch) {
+                scratch.clear();
+                obj.node.hits(ray, stats, scratch);
+                best.offer(index, scratch);
             }
-            scratch.clear();
-            obj.node.hits(ray, stats, scratch);
-            let mut limit = limit;
-            for h in scratch.iter() {
-                if h.t >= min_t && h.t < limit {
-                    limit = h.t;
-                    *best = Some(*h);
-                }
-            }
-            limit
+            best.limit()
         };
-        let mut limit = max_t;
         for &i in &self.unbounded {
-            limit = test(i, limit, &mut best);
+            test(i, &mut best);
         }
         let mut boxes = BoxTests::default();
         let mut visited = 0u64;
-        self.accel.traverse(ray, limit, &mut boxes, |item, lim| {
+        let limit = best.limit();
+        self.accel.traverse(ray, limit, &mut boxes, |item, _| {
             visited += 1;
-            test(self.bvh_items[item as usize], lim, &mut best)
+            test(self.bvh_items[item as usize], &mut best)
         });
         stats.count_boxes(boxes, self.bvh_items.len() as u64, visited);
-        best
+        best.hit
+    }
+}
+
+/// The nearest hit so far in `World::closest`. At exactly equal depth the object declared
+/// first wins, as in POV-Ray: coincident surfaces (a sphere written twice with two
+/// textures) show the first one whatever order the bounding tree tests them in.
+struct Nearest<'w> {
+    hit: Option<Hit<'w>>,
+    /// Scene index of the object `hit` is on.
+    index: u32,
+    min_t: f64,
+    max_t: f64,
+}
+
+impl<'w> Nearest<'w> {
+    fn new(min_t: f64, max_t: f64) -> Self {
+        Nearest {
+            hit: None,
+            index: u32::MAX,
+            min_t,
+            max_t,
+        }
+    }
+
+    /// Takes the nearest of object `index`'s hits if it beats the best so far.
+    fn offer(&mut self, index: u32, hits: &[Hit<'w>]) {
+        let bound = self.hit.map_or(self.max_t, |h| h.t);
+        let mut own: Option<&Hit<'w>> = None;
+        for h in hits {
+            if h.t >= self.min_t && h.t <= bound && own.is_none_or(|o| h.t < o.t) {
+                own = Some(h);
+            }
+        }
+        let Some(h) = own else { return };
+        if h.t < bound || (self.hit.is_some() && index < self.index) {
+            self.hit = Some(*h);
+            self.index = index;
+        }
+    }
+
+    /// The distance limit for box tests: the best depth widened by a few ulps, because
+    /// a box's own hit (a division) and its bounding box's entry (a multiplication by
+    /// the inverse direction) may round apart, and a tie must still be tested.
+    fn limit(&self) -> f64 {
+        self.hit.map_or(self.max_t, |h| h.t + h.t.abs() * 1e-12)
     }
 }
 

@@ -83,3 +83,29 @@ fn png_is_written_atomically_next_to_the_target() {
     assert!(leftovers.is_empty());
     assert!(std::fs::metadata(&path).unwrap().len() > 0);
 }
+
+#[test]
+fn coincident_surfaces_show_the_object_declared_first() {
+    // A grid of box pairs, each written red first and blue second, many enough for a
+    // bounding tree; every pixel on a box top must be red, as POV-Ray draws it.
+    let text = "camera { orthographic location <0, 10, 0> look_at 0 right x*8 up z*8 }
+        #declare X = -3.5; #while (X < 4)
+          #declare Z = -3.5; #while (Z < 4)
+            box { <X - 0.4, -1, Z - 0.4>, <X + 0.4, 0, Z + 0.4>
+                  pigment { rgb x } finish { ambient 1 diffuse 0 } }
+            box { <X - 0.4, -1, Z - 0.4>, <X + 0.4, 0, Z + 0.4>
+                  pigment { rgb z } finish { ambient 1 diffuse 0 } }
+          #declare Z = Z + 1; #end
+        #declare X = X + 1; #end";
+    let (r, _) = render_text("coincident.pov", text, 64, 64);
+    let blue = (0..64)
+        .flat_map(|y| (0..64).map(move |x| (x, y)))
+        .filter(|&(x, y)| r.image.get(x, y).b > 0.5)
+        .count();
+    let red = (0..64)
+        .flat_map(|y| (0..64).map(move |x| (x, y)))
+        .filter(|&(x, y)| r.image.get(x, y).r > 0.5)
+        .count();
+    assert_eq!(blue, 0);
+    assert!(red > 64 * 64 / 2, "{red} red pixels");
+}
