@@ -169,7 +169,7 @@ impl PatternFn {
                 0.297 * c.r + 0.589 * c.g + 0.114 * c.b
             }
             PatternFn::Fractal(f) => fractal_patterns::value(f, q),
-            PatternFn::Function(f) => function_value(f, q),
+            PatternFn::Function(f) => function_value(f, q, ctx),
             PatternFn::Tiling(n) => tiling::value(*n, q),
             PatternFn::Pavement(pv) => pv.value(q.x, q.z),
             PatternFn::Slope(sl) => surface_patterns::slope(sl, q),
@@ -302,11 +302,16 @@ thread_local! {
 
 /// `function_pattern`: the function at (x, y, z), values above 1 reduced modulo 1
 /// (values below 0 are left to the shaping step).
-fn function_value(f: &Function, q: Vec3) -> f64 {
+fn function_value(f: &Function, q: Vec3, noise: &NoiseContext) -> f64 {
+    // The scene's noise generator reaches the function's own patterns and f_noise3d.
+    let ctx = lang::function::Context {
+        noise_generator: noise.scene_generator,
+    };
+    let args = [q.x, q.y, q.z];
     let v = FUNCTION_STACK.with(|s| match s.try_borrow_mut() {
-        Ok(mut stack) => f.eval(&[q.x, q.y, q.z], &mut stack),
+        Ok(mut stack) => f.eval_with(&ctx, &args, &mut stack),
         // A function evaluated from inside another's evaluation gets its own stack.
-        Err(_) => f.eval(&[q.x, q.y, q.z], &mut Vec::new()),
+        Err(_) => f.eval_with(&ctx, &args, &mut Vec::new()),
     });
     if v > 1.0 {
         v % 1.0
@@ -608,6 +613,35 @@ mod tests {
         assert_eq!(v(PatternFn::Boxed, Vec3::splat(2.0)), 0.0);
         assert!((v(PatternFn::Radial, Vec3::new(0.0, 0.0, -1.0)) - 0.25).abs() < 1e-4);
         assert!((v(PatternFn::Onion, Vec3::new(1.5, 0.0, 0.0)) - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn function_patterns_use_the_scene_noise_generator() {
+        let opts = lang::ParseOptions {
+            pattern_eval: Some(Arc::new(crate::pattern_functions::Patterns)),
+            ..lang::ParseOptions::default()
+        };
+        let text = "#declare F = function { pattern { bozo } }
+            sphere { 0, 1 pigment { function { F(x, y, z) } } }";
+        let out = lang::parse_str("t.pov", text, &opts);
+        let scene = out.scene.expect("parses");
+        let Pattern::Function(f) = &scene.objects[0].texture[0].pigment.pattern else {
+            panic!("not a function pattern")
+        };
+        let m = PatternModifiers::default();
+        let p = Vec3::new(0.3, 1.7, -2.2);
+        let at = |generator| {
+            PatternFn::Function(f.clone()).value(p, &m, &NoiseContext::new(generator, 10))
+        };
+        let expected = |generator| {
+            let ctx = lang::function::Context {
+                noise_generator: generator,
+            };
+            f.eval_with(&ctx, &[p.x, p.y, p.z], &mut Vec::new())
+        };
+        assert_eq!(at(1), expected(1));
+        assert_eq!(at(3), expected(3));
+        assert_ne!(at(1), at(3));
     }
 
     #[test]
