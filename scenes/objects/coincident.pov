@@ -12,7 +12,7 @@
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 
-camera { location <0, 9.2, -12> look_at <0, 0, 0> right x*image_width/image_height angle 40 }
+camera { location <0, 9.4, -12> look_at <0, 0, 0> right x*image_width/image_height angle 40 }
 light_source { <-10, 20, -15> color rgb 1 }
 
 #declare Gold = texture { pigment { color rgb <1, 0.75, 0.2> } finish { specular 0.4 } }
