@@ -214,6 +214,11 @@ fn cache() -> &'static Cache {
 
 /// The image of `source`, read once per file and decoding while anything still holds it.
 pub fn load(source: &ImageSource) -> Result<Arc<Image>, String> {
+    load_in(source, &lang::function::Context::default())
+}
+
+/// [`load`], sampling a `function` image in `ctx` (the scene's noise generator).
+pub fn load_in(source: &ImageSource, ctx: &lang::function::Context) -> Result<Arc<Image>, String> {
     let file = match source {
         ImageSource::File(f) => f,
         ImageSource::Function {
@@ -222,7 +227,7 @@ pub fn load(source: &ImageSource) -> Result<Arc<Image>, String> {
             function,
         } => {
             check_size(*width as usize, *height as usize)?;
-            return Ok(Arc::new(from_function(*width, *height, function)));
+            return Ok(Arc::new(from_function(*width, *height, function, ctx)));
         }
     };
     let key = Key {
@@ -247,13 +252,18 @@ pub fn load(source: &ImageSource) -> Result<Arc<Image>, String> {
 
 /// `function W, H { … }` sampled as POV-Ray's `Make_Pattern_Image`: x and y over [0, 1]
 /// on the grid, z = 0, stored as a 16-bit grey image.
-fn from_function(width: u32, height: u32, f: &lang::function::Function) -> Image {
+fn from_function(
+    width: u32,
+    height: u32,
+    f: &lang::function::Function,
+    ctx: &lang::function::Context,
+) -> Image {
     let (w, h) = (width as usize, height as usize);
     let mut stack = Vec::new();
     let values = (0..h * w).map(|k| {
         let x = (k % w) as f64 / (w as f64 - 1.0);
         let y = (k / w) as f64 / (h as f64 - 1.0);
-        let v = f.eval(&[x, y, 0.0], &mut stack);
+        let v = f.eval_with(ctx, &[x, y, 0.0], &mut stack);
         // Stored as POV-Ray's 16-bit grey: single precision, truncated.
         ((v.clamp(0.0, 1.0) as f32 * 65535.0) as u16) as f32 / 65535.0
     });

@@ -736,7 +736,11 @@ impl Builder {
 
     /// A height field's grid, read from its image; `None` (warned) when it cannot be.
     fn height_field(&mut self, hf: &ast::HeightField, obj: &ast::Object) -> Option<Geometry> {
-        let made = crate::image::load(&hf.source).and_then(|img| {
+        // The function of a `function W, H { }` height field sees the scene's noise.
+        let ctx = lang::function::Context {
+            noise_generator: self.noise.scene_generator,
+        };
+        let made = crate::image::load_in(&hf.source, &ctx).and_then(|img| {
             height_field::HeightField::new(&img, hf.smooth, hf.water_level, hf.hierarchy)
         });
         match made {
