@@ -39,10 +39,15 @@ struct Sample {
 }
 
 impl ImageLookup {
-    /// Loads (or shares) the image of `m`. Palette edits on an image without a palette
-    /// add a warning to `warnings`, as POV-Ray refuses them.
-    pub fn new(m: &ImageMap, warnings: &mut Vec<String>) -> Result<ImageLookup, String> {
-        let image = image::load(&m.source)?;
+    /// Loads (or shares) the image of `m`, sampling a `function` image in `ctx`. Palette
+    /// edits on an image without a palette add a warning to `warnings`, as POV-Ray
+    /// refuses them.
+    pub fn new(
+        m: &ImageMap,
+        ctx: &lang::function::Context,
+        warnings: &mut Vec<String>,
+    ) -> Result<ImageLookup, String> {
+        let image = image::load_in(&m.source, ctx)?;
         let per_index = m.palette_edits.iter().any(|e| e.index.is_some());
         let palette = match image.palette() {
             Some(p) if !m.palette_edits.is_empty() => {
