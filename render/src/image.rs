@@ -212,12 +212,8 @@ fn cache() -> &'static Cache {
     CACHE.get_or_init(|| Mutex::new(Vec::new()))
 }
 
-/// The image of `source`, read once per file and decoding while anything still holds it.
-pub fn load(source: &ImageSource) -> Result<Arc<Image>, String> {
-    load_in(source, &lang::function::Context::default())
-}
-
-/// [`load`], sampling a `function` image in `ctx` (the scene's noise generator).
+/// The image of `source`, read once per file and decoding while anything still holds it;
+/// a `function` image is sampled in `ctx` (the scene's noise generator).
 pub fn load_in(source: &ImageSource, ctx: &lang::function::Context) -> Result<Arc<Image>, String> {
     let file = match source {
         ImageSource::File(f) => f,
