@@ -20,6 +20,8 @@ pub struct SourceFile {
     pub path: PathBuf,
     pub text: String,
     line_starts: Vec<u32>,
+    /// Whether `text` was freed by [`SourceMap::unload_large`].
+    unloaded: bool,
 }
 
 impl SourceFile {
@@ -36,6 +38,7 @@ impl SourceFile {
             path,
             text,
             line_starts,
+            unloaded: false,
         }
     }
 
@@ -43,11 +46,15 @@ impl SourceFile {
     pub fn line_col(&self, offset: u32) -> (u32, u32) {
         let line = self.line_starts.partition_point(|&s| s <= offset) - 1;
         let start = self.line_starts[line] as usize;
-        let end = (offset as usize).min(self.text.len());
+        // Without the text (unloaded), the column counts bytes.
+        let end = match self.unloaded {
+            true => offset as usize,
+            false => (offset as usize).min(self.text.len()),
+        };
         let col = self
             .text
             .get(start..end)
-            .map_or(end - start, |s| s.chars().count());
+            .map_or(end.saturating_sub(start), |s| s.chars().count());
         (line as u32 + 1, col as u32 + 1)
     }
 
@@ -61,7 +68,10 @@ impl SourceFile {
             .line_starts
             .get(i + 1)
             .map_or(self.text.len(), |&e| e as usize);
-        self.text[start..end].trim_end_matches(['\n', '\r'])
+        self.text
+            .get(start..end)
+            .unwrap_or("")
+            .trim_end_matches(['\n', '\r'])
     }
 }
 
@@ -82,6 +92,28 @@ impl SourceMap {
     pub fn files(&self) -> &[SourceFile] {
         &self.files
     }
+    /// Frees the text of files longer than `limit` bytes (a generated million-triangle
+    /// mesh is 34 MB) while their line table stays, so a render does not hold the scene
+    /// text next to the geometry built from it. [`SourceMap::reload`] reads it again.
+    pub fn unload_large(&mut self, limit: usize) {
+        for f in self.files.iter_mut().filter(|f| f.text.len() > limit) {
+            f.text = String::new();
+            f.unloaded = true;
+        }
+    }
+
+    /// Reads back from disk what [`SourceMap::unload_large`] freed, for messages that
+    /// quote the source. A file that cannot be read stays empty: its messages keep
+    /// their line numbers and lose the quoted line.
+    pub fn reload(&mut self) {
+        for f in self.files.iter_mut().filter(|f| f.unloaded) {
+            if let Ok(text) = std::fs::read_to_string(&f.path) {
+                f.text = text;
+                f.unloaded = false;
+            }
+        }
+    }
+
     /// `(file name, line, column)` of a span's start.
     pub fn locate(&self, span: Span) -> (&str, u32, u32) {
         let f = self.get(span.file);
@@ -100,5 +132,24 @@ mod tests {
         assert_eq!(f.line_col(0), (1, 1));
         assert_eq!(f.line_col(4), (2, 2));
         assert_eq!(f.line_text(2), "cd");
+    }
+
+    #[test]
+    fn unloaded_text_keeps_lines_and_comes_back() {
+        let path = std::env::temp_dir().join(format!("povrs-unload-{}.pov", std::process::id()));
+        std::fs::write(&path, "ab\ncdef\n").unwrap();
+        let mut map = SourceMap::default();
+        let id = map.add(SourceFile::new(
+            "a.pov".into(),
+            path.clone(),
+            "ab\ncdef\n".into(),
+        ));
+        map.unload_large(4);
+        assert_eq!(map.get(id).text, "");
+        assert_eq!(map.get(id).line_col(5).0, 2);
+        assert_eq!(map.get(id).line_text(2), "");
+        map.reload();
+        assert_eq!(map.get(id).line_text(2), "cdef");
+        std::fs::remove_file(path).unwrap();
     }
 }

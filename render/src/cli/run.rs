@@ -53,18 +53,19 @@ pub fn run(mode: Mode, s: &Settings, r: &mut Reporter) -> Result<(), Failed> {
                 if s.verbose {
                     r.info(&format!("Rendering frame {}", frame.number));
                 }
-                let (scene, sources) = parse(s, &scene_path, scene_frame, r)?;
-                render_and_write(s, &scene, &sources, &opts, output, r)?;
+                let (scene, mut sources) = parse(s, &scene_path, scene_frame, r)?;
+                render_and_write(s, &scene, &mut sources, &opts, output, r)?;
             }
             Ok(())
         }
         Target::Image(opts, None) => {
             let output = frame_output(s, &scene_path, None).map_err(|e| fail(r, e))?;
-            let (scene, sources) = parse(s, &scene_path, None, r)?;
-            render_and_write(s, &scene, &sources, &opts, output, r)
+            let (scene, mut sources) = parse(s, &scene_path, None, r)?;
+            render_and_write(s, &scene, &mut sources, &opts, output, r)
         }
         Target::Explain(opts, (x, y)) => {
-            let (scene, sources) = parse(s, &scene_path, None, r)?;
+            let (scene, mut sources) = parse(s, &scene_path, None, r)?;
+            sources.reload();
             explain::print(&scene, &sources, &opts, x, y);
             Ok(())
         }
@@ -90,7 +91,10 @@ fn parse(
                 let time = seconds(started.elapsed());
                 r.info(&format!("Parsed '{}' in {time}", path.display()));
             }
-            Ok((scene, parsed.sources))
+            let mut sources = parsed.sources;
+            // Big generated scenes: free their text for the render (messages reload it).
+            sources.unload_large(LARGE_SOURCE);
+            Ok((scene, sources))
         }
         _ => {
             r.parse_failed();
@@ -99,10 +103,13 @@ fn parse(
     }
 }
 
+/// Source files longer than this are not kept in memory while rendering.
+const LARGE_SOURCE: usize = 1 << 20;
+
 fn render_and_write(
     s: &Settings,
     scene: &Scene,
-    sources: &SourceMap,
+    sources: &mut SourceMap,
     opts: &RenderOptions,
     output: Option<PathBuf>,
     r: &mut Reporter,
@@ -114,6 +121,9 @@ fn render_and_write(
     let started = Instant::now();
     let result = crate::render(scene, opts);
     let render_time = started.elapsed();
+    if !result.warnings.is_empty() {
+        sources.reload();
+    }
     r.emit(&result.warnings, sources);
     if s.verbose {
         r.info(&stats_block(&result.stats, opts, render_time));
