@@ -139,6 +139,12 @@ pub enum Pattern {
         path: PathBuf,
         interpolate: i32,
     },
+    /// `uv_mapping BODY` inside a pigment, normal or texture: the block's single entry
+    /// (`Pigment::list[0]`, `NormalMap::Normals[0]` or `TexturePattern::list[0]`, which
+    /// took the rest of the block, transforms included) is looked up at the hit's
+    /// surface point (u, v, 0). This block's own transform and modifiers are unused, so
+    /// transforms applied to it later (an object's) do not move the entry.
+    UvMapping,
 }
 
 impl Pattern {
@@ -192,6 +198,7 @@ impl Pattern {
             Pattern::DensityFile { .. } => "density_file",
             Pattern::Slope(_) => "slope",
             Pattern::Object(_) => "object",
+            Pattern::UvMapping => "uv_mapping",
         }
     }
 }

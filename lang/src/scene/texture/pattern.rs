@@ -9,7 +9,7 @@ use crate::parser::{PResult, Parser, Value};
 use crate::source::Span;
 
 /// Patterns the grammar accepts but the AST does not model: kept as `Pattern::Unsupported`.
-pub(super) const UNSUPPORTED: &[&str] = &["bump_map", "image_map", "image_pattern", "uv_mapping"];
+pub(super) const UNSUPPORTED: &[&str] = &["bump_map", "image_map", "image_pattern"];
 
 /// What a pattern keyword sets besides the pattern itself.
 pub(super) struct Start {

@@ -379,3 +379,31 @@ fn tiles_is_a_checker_whose_first_tile_is_the_second_entry() {
     let msg = error("plane { y, 0 texture { tiles { tile2 texture { pigment { rgb 1 } } } } }");
     assert!(msg.contains("First texture missing from tiles"), "{msg}");
 }
+
+#[test]
+fn uv_mapping_in_a_block_wraps_the_rest_of_it() {
+    use crate::ast::PigmentEntry;
+    let pg = pigment("uv_mapping spiral2 8 color_map { [0 rgb 0] [1 rgb 1] } scale 0.2");
+    assert!(matches!(pg.pattern, Pattern::UvMapping));
+    let Some(PigmentEntry::Pigment(inner)) = pg.list.first() else {
+        panic!("no inner pigment: {pg:?}");
+    };
+    assert!(matches!(inner.pattern, Pattern::Spiral2 { arms: 8 }));
+    assert_eq!(inner.map.len(), 2);
+    assert!(!inner.transform.is_identity() && pg.transform.is_identity());
+
+    let n = normal("uv_mapping bumps 0.7 scale 0.1");
+    assert!(matches!(n.pattern, Pattern::UvMapping));
+    let NormalMap::Normals(entries) = &n.map else {
+        panic!("no inner normal: {n:?}");
+    };
+    assert!(matches!(entries[0].1.pattern, Pattern::Bumps));
+    assert!((entries[0].1.amount - 0.7).abs() < 1e-12);
+
+    let s = super::super::test_scene(
+        "sphere { 0, 1 texture { uv_mapping pigment { checker } finish { ambient 1 } } }",
+    );
+    let tp = s.objects[0].texture[0].pattern.as_ref().expect("a pattern");
+    assert!(matches!(tp.pattern, Pattern::UvMapping));
+    assert!(matches!(tp.list[0][0].pigment.pattern, Pattern::Checker));
+}

@@ -220,6 +220,10 @@ fn parse_pattern_type(p: &mut Parser, w: &mut Work, kind: Kind) -> PResult<()> {
     let Some(kw) = peek_keyword(p)? else {
         return Ok(());
     };
+    if kw == "uv_mapping" {
+        p.next()?;
+        return parse_uv_mapped(p, w, kind);
+    }
     let (in_pigment, in_normal) = (kind == Kind::Pigment, kind == Kind::Normal);
     if let Some(image) = super::image::parse_image_keyword(p, kw, in_pigment, in_normal)? {
         if let Pattern::BumpMap(m) = &image {
@@ -249,6 +253,27 @@ fn parse_pattern_type(p: &mut Parser, w: &mut Work, kind: Kind) -> PResult<()> {
     }
     if start.close_after_list {
         close(p, "object")?;
+    }
+    Ok(())
+}
+
+/// `uv_mapping`: the rest of the block is the one item looked up at the surface's
+/// (u, v, 0), parsed from the default pigment, normal or texture (POV-Ray's
+/// `Parse_Item_Into_Blend_List`); the outer block keeps nothing else.
+fn parse_uv_mapped(p: &mut Parser, w: &mut Work, kind: Kind) -> PResult<()> {
+    w.pattern = Some(Pattern::UvMapping);
+    let defaults = super::default_texture(p);
+    match kind {
+        Kind::Pigment => {
+            let inner = parse_pigment_body(p, defaults.pigment)?;
+            w.list = vec![PigmentEntry::Pigment(Box::new(inner))];
+            w.map.clear();
+        }
+        Kind::Normal => {
+            let inner = parse_normal_body(p, defaults.normal)?.unwrap_or_default();
+            w.normal_map = NormalMap::Normals(vec![(0.0, inner)]);
+        }
+        Kind::Texture => w.textures = vec![super::parse_texture_body(p)?],
     }
     Ok(())
 }
