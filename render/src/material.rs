@@ -11,6 +11,7 @@ use crate::noise_patterns::NoiseContext;
 use crate::normal::NormalFn;
 use crate::patterns::{self, BlendPick, Lookup, PatternFn};
 use crate::pigment::Pigment;
+use crate::surface_patterns;
 use crate::unsupported::{self, Feature};
 use lang::ast::{self, Finish};
 use lang::diag::Diagnostic;
@@ -28,6 +29,8 @@ pub struct Layer {
 enum Node {
     Plain(Vec<Layer>),
     Patterned(Box<Patterned>),
+    /// `texture { uv_mapping … }`: the inner texture at the hit's (u, v, 0).
+    UvMapped(Box<Node>),
 }
 
 #[derive(Clone, Debug)]
@@ -97,6 +100,9 @@ pub struct Material {
     /// Used when the ray hits the back of the surface.
     back: Option<Node>,
     pub opaque: bool,
+    /// Some texture in it has a block-level `uv_mapping`: the shader must declare the
+    /// hit's (u, v, 0) (`surface_patterns::set_uv`) before resolving it.
+    pub uses_uv: bool,
 }
 
 impl Material {
@@ -119,10 +125,13 @@ impl Material {
         let front = compile_node(texture, noise, warnings);
         let back = interior.map(|t| compile_node(t, noise, warnings));
         let opaque = front.is_opaque() && back.as_ref().is_none_or(Node::is_opaque);
+        let uses_uv = crate::uv_mapping::textures_use_uv(texture)
+            || interior.is_some_and(crate::uv_mapping::textures_use_uv);
         Material {
             front,
             back,
             opaque,
+            uses_uv,
         }
     }
 
@@ -153,6 +162,7 @@ impl Node {
         match self {
             Node::Plain(layers) => layers.iter().all(|l| l.pigment.is_opaque()),
             Node::Patterned(pt) => pt.entries.iter().all(|(_, n)| n.is_opaque()),
+            Node::UvMapped(inner) => inner.is_opaque(),
         }
     }
 
@@ -166,6 +176,9 @@ impl Node {
                 })
             }
             Node::Patterned(pt) => pt,
+            Node::UvMapped(inner) => {
+                return inner.resolve(surface_patterns::uv_or(p), weight, out);
+            }
         };
         let q = pt.lookup.point(p);
         if let (true, PatternFn::Image(img)) = (pt.by_number, &pt.lookup.pattern) {
@@ -221,6 +234,10 @@ fn compile_patterned(
     noise: &Arc<NoiseContext>,
     warnings: &mut Vec<Diagnostic>,
 ) -> Option<Node> {
+    if let ast::Pattern::UvMapping = tp.pattern {
+        let inner = compile_node(tp.list.first()?, noise, warnings);
+        return Some(Node::UvMapped(Box::new(inner)));
+    }
     let Some(lookup) = Lookup::new(&tp.pattern, &tp.modifiers, &tp.transform, noise, warnings)
     else {
         warnings.push(unsupported::warning(

@@ -11,6 +11,7 @@ use crate::math::Vec3;
 use crate::noise_normals;
 use crate::noise_patterns::NoiseContext;
 use crate::patterns::{self, single, BlendPick, Lookup, PatternFn};
+use crate::surface_patterns;
 use crate::unsupported::{self, Feature};
 use lang::ast::{self, NormalMap, Pattern};
 use lang::diag::Diagnostic;
@@ -45,6 +46,8 @@ pub struct NormalFn {
     /// `accuracy`: the size of the sampling tetrahedron.
     delta: f64,
     map: Map,
+    /// Block-level `uv_mapping`: looked up at the hit's (u, v, 0), not the given point.
+    at_uv: bool,
 }
 
 impl NormalFn {
@@ -57,6 +60,15 @@ impl NormalFn {
     ) -> Option<NormalFn> {
         if let Pattern::Solid(_) = n.pattern {
             return None;
+        }
+        if let Pattern::UvMapping = n.pattern {
+            // Its one entry, unwarped by the outer normal's transforms (as POV-Ray).
+            let NormalMap::Normals(entries) = &n.map else {
+                return None;
+            };
+            let mut inner = NormalFn::compile(&entries.first()?.1, noise, warnings)?;
+            inner.at_uv = true;
+            return Some(inner);
         }
         let Some(lookup) = Lookup::new(&n.pattern, &n.modifiers, &n.transform, noise, warnings)
         else {
@@ -83,11 +95,17 @@ impl NormalFn {
             amount: single(n.amount),
             delta: single(accuracy),
             map,
+            at_uv: false,
         })
     }
 
     /// The perturbed unit normal at texture-space point `p` for unit normal `n`.
     pub fn perturb(&self, n: Vec3, p: Vec3) -> Vec3 {
+        let p = if self.at_uv {
+            surface_patterns::uv_or(p)
+        } else {
+            p
+        };
         let q = self.lookup.point(p);
         let mut nt = n.normalize();
         for t in self.lookup.inverse_transforms() {

@@ -6,6 +6,7 @@
 use crate::math::Vec3;
 use crate::noise_patterns::NoiseContext;
 use crate::patterns::{self, BlendPick, Lookup, PatternFn};
+use crate::surface_patterns;
 use crate::unsupported::{self, Feature};
 use lang::ast::{self, Colour, FractalKind, Pattern, PigmentEntry};
 use lang::diag::Diagnostic;
@@ -43,6 +44,8 @@ pub struct Pigment {
     list: Vec<Entry>,
     /// Map values rounded to f32 as POV-Ray stores them.
     map: Vec<(f64, Entry)>,
+    /// Block-level `uv_mapping`: looked up at the hit's (u, v, 0), not the given point.
+    at_uv: bool,
 }
 
 /// Default colour maps of continuous patterns without one (pigment.cpp); others use
@@ -105,6 +108,9 @@ impl Pigment {
         noise: &Arc<NoiseContext>,
         warnings: &mut Vec<Diagnostic>,
     ) -> Pigment {
+        if let Pattern::UvMapping = p.pattern {
+            return Pigment::uv_mapped(p, noise, warnings);
+        }
         let entry = |e: &PigmentEntry, w: &mut Vec<Diagnostic>| match e {
             PigmentEntry::Colour(c) => Entry::Colour(*c),
             PigmentEntry::Pigment(p) => Entry::Pigment(Box::new(Pigment::compile(p, noise, w))),
@@ -145,11 +151,37 @@ impl Pigment {
         } else {
             map
         };
-        Pigment { kind, list, map }
+        Pigment {
+            kind,
+            list,
+            map,
+            at_uv: false,
+        }
+    }
+
+    /// `pigment { uv_mapping … }`: its one entry, looked up at the hit's (u, v, 0); the
+    /// outer pigment's transforms are not used (POV-Ray does not warp it).
+    fn uv_mapped(
+        p: &ast::Pigment,
+        noise: &Arc<NoiseContext>,
+        warnings: &mut Vec<Diagnostic>,
+    ) -> Pigment {
+        let mut inner = match p.list.first() {
+            Some(PigmentEntry::Pigment(inner)) => Pigment::compile(inner, noise, warnings),
+            Some(PigmentEntry::Colour(c)) => Pigment::compile(&ast::Pigment::solid(*c), noise, warnings),
+            None => Pigment::compile(&ast::Pigment::solid(Colour::BLACK), noise, warnings),
+        };
+        inner.at_uv = true;
+        inner
     }
 
     /// The colour at world point `p`.
     pub fn eval(&self, p: Vec3) -> Colour {
+        let p = if self.at_uv {
+            surface_patterns::uv_or(p)
+        } else {
+            p
+        };
         match &self.kind {
             Kind::Solid(c) | Kind::Fallback(c) => *c,
             Kind::ImageMap(l) => match &l.pattern {

@@ -3,7 +3,9 @@
 //! normal and the ray). POV-Ray hands its intersection record down every pattern call;
 //! here the shader declares the surface being shaded with [`HitGuard`] for the duration
 //! of the shading, so that the evaluation API of every other pattern stays as it is.
-//! Outside a hit (sky sphere, media) both patterns are 0, as in POV-Ray.
+//! Outside a hit (sky sphere, media) both patterns are 0, as in POV-Ray. The guard also
+//! carries the hit's surface point (u, v, 0) for block-level `uv_mapping`, once the
+//! world has worked it out ([`set_uv`]).
 
 use crate::math::Vec3;
 use lang::ast::Slope;
@@ -20,18 +22,21 @@ pub struct SurfaceHit {
 
 thread_local! {
     static HIT: Cell<Option<SurfaceHit>> = const { Cell::new(None) };
+    static UV: Cell<Option<Vec3>> = const { Cell::new(None) };
 }
 
 /// Declares the surface being shaded until dropped (then the previous one, if a nested
 /// ray was shading another surface, is back).
 pub struct HitGuard {
     previous: Option<SurfaceHit>,
+    previous_uv: Option<Vec3>,
 }
 
 impl HitGuard {
     pub fn enter(hit: SurfaceHit) -> HitGuard {
         HitGuard {
             previous: HIT.with(|h| h.replace(Some(hit))),
+            previous_uv: UV.with(|u| u.replace(None)),
         }
     }
 }
@@ -39,7 +44,20 @@ impl HitGuard {
 impl Drop for HitGuard {
     fn drop(&mut self) {
         HIT.with(|h| h.set(self.previous));
+        UV.with(|u| u.set(self.previous_uv));
     }
+}
+
+/// Declares the surface point (u, v, 0) of the hit being shaded, for the rest of its
+/// guard (set only when its textures need it: working it out costs).
+pub fn set_uv(uv: Vec3) {
+    UV.with(|u| u.set(Some(uv)));
+}
+
+/// Where a block-level `uv_mapping` item is looked up: the hit's (u, v, 0), or `p`
+/// outside a hit (a pigment function, the sky), where POV-Ray refuses to render.
+pub fn uv_or(p: Vec3) -> Vec3 {
+    UV.with(Cell::get).unwrap_or(p)
 }
 
 /// A layer's perturbed normal replaces the normal the surface patterns see, for that

@@ -1,10 +1,12 @@
 //! `uv_mapping`: the surface coordinates POV-Ray gives spheres, boxes, tori and meshes
 //! (their faces' uv vectors), at which a uv-mapped object's textures are looked up as the
-//! point (u, v, 0).
+//! point (u, v, 0); and which textures hold a block-level `uv_mapping` (a pigment,
+//! normal or texture `{ uv_mapping … }`) and so need that point at every hit.
 
 use crate::math::Vec3;
 use crate::shapes::node::Leaf;
 use crate::shapes::Geometry;
+use lang::ast::{self, NormalMap, Pattern, PigmentEntry};
 use std::f64::consts::{PI, TAU};
 
 /// Whether `geom` has surface coordinates.
@@ -33,6 +35,46 @@ pub fn uv_point(leaf: &Leaf, p: Vec3) -> Option<Vec3> {
         _ => return None,
     };
     Some(Vec3::new(u, v, 0.0))
+}
+
+/// The surface point of world point `p` for block-level `uv_mapping`: (u, v, 0), or for
+/// shapes without surface coordinates the world point's (x, y, 0), as POV-Ray's default
+/// `UVCoord`.
+pub fn surface_point(leaf: &Leaf, p: Vec3) -> Vec3 {
+    uv_point(leaf, p).unwrap_or(Vec3::new(p.x, p.y, 0.0))
+}
+
+/// Whether a block-level `uv_mapping` appears anywhere in `layers`.
+pub fn textures_use_uv(layers: &[ast::Texture]) -> bool {
+    layers.iter().any(|t| {
+        pigment_uses_uv(&t.pigment)
+            || t.normal.as_ref().is_some_and(normal_uses_uv)
+            || t.pattern.as_deref().is_some_and(|tp| {
+                pattern_uses_uv(&tp.pattern)
+                    || tp.list.iter().any(|l| textures_use_uv(l))
+                    || tp.map.iter().any(|(_, l)| textures_use_uv(l))
+            })
+    })
+}
+
+fn pattern_uses_uv(p: &Pattern) -> bool {
+    match p {
+        Pattern::UvMapping => true,
+        Pattern::PigmentPattern(pg) => pigment_uses_uv(pg),
+        _ => false,
+    }
+}
+
+fn pigment_uses_uv(pg: &ast::Pigment) -> bool {
+    let entry = |e: &PigmentEntry| matches!(e, PigmentEntry::Pigment(p) if pigment_uses_uv(p));
+    pattern_uses_uv(&pg.pattern)
+        || pg.list.iter().any(entry)
+        || pg.map.iter().any(|(_, e)| entry(e))
+}
+
+fn normal_uses_uv(n: &ast::Normal) -> bool {
+    pattern_uses_uv(&n.pattern)
+        || matches!(&n.map, NormalMap::Normals(m) if m.iter().any(|(_, n)| normal_uses_uv(n)))
 }
 
 /// Longitude from +x (turning towards +z) and latitude from the south pole, both 0..1.
@@ -115,6 +157,17 @@ mod tests {
         assert!((u - 0.875).abs() < 1e-12 && (v - 0.5).abs() < 1e-12);
         let (u, v) = cube(Vec3::new(0.5, 1.0, 0.5));
         assert!((u - 0.375).abs() < 1e-12 && (v - 5.0 / 6.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn block_uv_mapping_is_found_however_deep() {
+        let mut inner = ast::Pigment::solid(ast::Colour::WHITE);
+        let mut t = crate::material::Material::default_texture();
+        assert!(!textures_use_uv(&t));
+        inner.pattern = Pattern::UvMapping;
+        t[0].pigment.pattern = Pattern::Checker;
+        t[0].pigment.list = vec![PigmentEntry::Pigment(Box::new(inner))];
+        assert!(textures_use_uv(&t));
     }
 
     #[test]

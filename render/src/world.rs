@@ -306,6 +306,10 @@ impl World {
         let leaf = hit.leaf;
         let own = &self.materials[hit.material as usize];
         let at = leaf.texture_point(hit.point);
+        if own.uses_uv || matches!(leaf.geom, Geometry::Blob(_)) {
+            // Block-level uv_mapping items read it (cheap for blobs, which have no uv).
+            crate::surface_patterns::set_uv(crate::uv_mapping::surface_point(leaf, hit.point));
+        }
         let Geometry::Blob(b) = &leaf.geom else {
             return own.pieces(at, back);
         };
