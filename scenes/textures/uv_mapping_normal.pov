@@ -3,7 +3,8 @@
 // Left: a sphere with normal { uv_mapping gradient x … }: ridges every tenth of the
 // longitude, i.e. meridians, which a 3D gradient could not give. Middle: a torus with
 // texture { uv_mapping pigment { checker … } normal { bumps … } finish { … } }: the whole
-// texture, bumps included, laid out in (u, v). Right: a sphere whose texture is a
+// texture, bumps included, laid out in (u, v) (rotated before the texture is given).
+// Right: a sphere whose texture is a
 // pigment_map entry that is uv-mapped, mixed by a 3D gradient with a plain one.
 
 #version 3.7;
@@ -22,13 +23,13 @@ sphere { 0, 1
 }
 
 torus { 0.8, 0.35
+  rotate -55*x
   texture {
     uv_mapping
     pigment { checker rgb <0.9, 0.3, 0.2>, rgb <0.95, 0.9, 0.8> scale <1/12, 1/4, 1> }
     normal { bumps 0.6 scale 0.03 }
     finish { ambient 0.2 diffuse 0.8 specular 0.4 }
   }
-  rotate -55*x
   translate <0, 0.3, 0>
 }
 
