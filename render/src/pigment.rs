@@ -168,7 +168,9 @@ impl Pigment {
     ) -> Pigment {
         let mut inner = match p.list.first() {
             Some(PigmentEntry::Pigment(inner)) => Pigment::compile(inner, noise, warnings),
-            Some(PigmentEntry::Colour(c)) => Pigment::compile(&ast::Pigment::solid(*c), noise, warnings),
+            Some(PigmentEntry::Colour(c)) => {
+                Pigment::compile(&ast::Pigment::solid(*c), noise, warnings)
+            }
             None => Pigment::compile(&ast::Pigment::solid(Colour::BLACK), noise, warnings),
         };
         inner.at_uv = true;
