@@ -163,6 +163,24 @@ mod tests {
     }
 
     #[test]
+    fn the_guard_scopes_the_hit_uv() {
+        let p = Vec3::new(3.0, 4.0, 5.0);
+        assert_eq!(uv_or(p), p);
+        let hit = SurfaceHit {
+            point: p,
+            normal: Vec3::Y,
+            ray_dir: -Vec3::Y,
+        };
+        let _outer = HitGuard::enter(hit);
+        set_uv(Vec3::new(0.25, 0.5, 0.0));
+        {
+            let _inner = HitGuard::enter(hit);
+            assert_eq!(uv_or(p), p, "a nested hit starts without one");
+        }
+        assert_eq!(uv_or(p), Vec3::new(0.25, 0.5, 0.0));
+    }
+
+    #[test]
     fn without_a_hit_both_are_zero() {
         assert_eq!(aoi(), 0.0);
         assert_eq!(slope(&up_slope(), Vec3::ZERO), 0.0);
