@@ -59,17 +59,19 @@ pub struct LocalHits {
 
 impl Default for LocalHits {
     fn default() -> Self {
-        LocalHits {
-            t: [0.0; LocalHits::CAPACITY],
-            n: [Vec3::ZERO; LocalHits::CAPACITY],
-            material: [NO_INDEX; LocalHits::CAPACITY],
-            len: 0,
-            per_world: 1.0,
-        }
+        LocalHits::EMPTY
     }
 }
 
 impl LocalHits {
+    pub const EMPTY: LocalHits = LocalHits {
+        t: [0.0; LocalHits::CAPACITY],
+        n: [Vec3::ZERO; LocalHits::CAPACITY],
+        material: [NO_INDEX; LocalHits::CAPACITY],
+        len: 0,
+        per_world: 1.0,
+    };
+
     /// Enough for a ray through several walls of a lathe, sor or prism.
     pub const CAPACITY: usize = 16;
 

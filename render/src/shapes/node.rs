@@ -9,6 +9,7 @@ use crate::math::{Aabb, Ray, Transform, Vec3};
 use crate::stats::Stats;
 use lang::ast::NO_INDEX;
 use lang::source::Span;
+use std::cell::RefCell;
 
 /// One surface crossing in world space.
 #[derive(Clone, Copy, Debug)]
@@ -127,16 +128,27 @@ impl Leaf {
     }
 
     fn hits_unchecked<'w>(&'w self, ray: &Ray, stats: &mut Stats, out: &mut Vec<Hit<'w>>) {
-        let mut local = LocalHits::default();
+        with_local_hits(|local| self.collect(ray, stats, local, out));
+    }
+
+    /// Intersects the primitive into `local` (empty on entry) and appends the accepted
+    /// hits to `out`.
+    fn collect<'w>(
+        &'w self,
+        ray: &Ray,
+        stats: &mut Stats,
+        local: &mut LocalHits,
+        out: &mut Vec<Hit<'w>>,
+    ) {
         let scale = match &self.transform {
             Some(t) => {
                 let (oray, len) = ray.to_object(t);
                 local.per_world = len;
-                self.geom.intersect(&oray, &mut local);
+                self.geom.intersect(&oray, local);
                 len
             }
             None => {
-                self.geom.intersect(ray, &mut local);
+                self.geom.intersect(ray, local);
                 1.0
             }
         };
@@ -327,6 +339,25 @@ impl Node {
             Node::Csg(c) => c.children.iter().for_each(|ch| ch.for_each_leaf(f)),
         }
     }
+}
+
+thread_local! {
+    /// Each thread's primitive hit buffer, reused so that no intersection test pays for
+    /// clearing its [`LocalHits::CAPACITY`] slots (shapes only read what they pushed).
+    static LOCAL_HITS: RefCell<LocalHits> = const { RefCell::new(LocalHits::EMPTY) };
+}
+
+/// Runs `f` with an empty [`LocalHits`]: the thread's buffer, or a fresh one should a
+/// shape ever intersect leaves while the buffer is in use.
+fn with_local_hits<R>(f: impl FnOnce(&mut LocalHits) -> R) -> R {
+    LOCAL_HITS.with(|cell| match cell.try_borrow_mut() {
+        Ok(mut local) => {
+            local.len = 0;
+            local.per_world = 1.0;
+            f(&mut local)
+        }
+        Err(_) => f(&mut LocalHits::default()),
+    })
 }
 
 /// Keeps the elements of `v[start..]` that satisfy `keep`, preserving order.
