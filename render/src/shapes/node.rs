@@ -16,21 +16,31 @@ use std::cell::RefCell;
 pub struct Hit<'w> {
     pub t: f64,
     pub point: Vec3,
-    /// Unit geometric normal as the primitive defines it (not yet flipped for `inverse`
-    /// or towards the ray).
-    pub normal: Vec3,
+    /// The primitive's object-space normal, not necessarily unit length: turned into the
+    /// world normal by [`Hit::normal`] only for the hits the tracer keeps.
+    local_normal: Vec3,
     pub leaf: &'w Leaf,
     /// Index into the world's materials: the leaf's, or a mesh face's own.
     pub material: u32,
 }
 
 impl Hit<'_> {
+    /// Unit geometric normal as the primitive defines it (not yet flipped for `inverse`
+    /// or towards the ray).
+    pub fn normal(&self) -> Vec3 {
+        match &self.leaf.transform {
+            Some(tr) => tr.normal(self.local_normal),
+            None => self.local_normal,
+        }
+        .normalize()
+    }
+
     /// The normal with `inverse` applied: POV-Ray negates it for inverted objects.
     pub fn outward_normal(&self) -> Vec3 {
         if self.leaf.inverse {
-            -self.normal
+            -self.normal()
         } else {
-            self.normal
+            self.normal()
         }
     }
 
@@ -155,16 +165,12 @@ impl Leaf {
         stats.count_test(self.geom.kind(), local.len > 0);
         for i in 0..local.len {
             let t = local.t[i] / scale;
-            let n = match &self.transform {
-                Some(tr) => tr.normal(local.n[i]),
-                None => local.n[i],
-            };
             let point = ray.at(t);
             if self.clip.iter().all(|c| c.inside(point)) {
                 out.push(Hit {
                     t,
                     point,
-                    normal: n.normalize(),
+                    local_normal: local.n[i],
                     leaf: self,
                     material: match local.material[i] {
                         NO_INDEX => self.material,
@@ -402,7 +408,7 @@ mod tests {
         );
         assert_eq!(out.len(), 2);
         assert!((out[0].t - 8.0).abs() < 1e-9);
-        assert!((out[0].normal - -Vec3::X).length() < 1e-9);
+        assert!((out[0].normal() - -Vec3::X).length() < 1e-9);
         assert!(leaf.inside(Vec3::new(1.5, 0.0, 10.0)));
     }
 
