@@ -12,13 +12,14 @@ use crate::shapes::Hit;
 use crate::surface_patterns::{self, HitGuard, SurfaceHit};
 use crate::trace::{Bounce, RayState, TraceColour, Tracer, EPSILON};
 use lang::ast::{Colour, Finish, Reflection};
+use std::ops::Range;
 
 /// Layers beyond this many are not shaded (their weight is negligible in practice).
 const MAX_LAYERS: usize = 16;
 
 /// What a layer leaves for the reflection pass (POV-Ray's WNRX list).
 #[derive(Clone, Copy, Debug, Default)]
-struct LayerReflection {
+pub(crate) struct LayerReflection {
     weight: f64,
     normal: Vec3,
     reflec: Rgb,
@@ -61,8 +62,8 @@ struct LayerPass {
     filter: Rgb,
     /// `min(1, |grey(filter)|)`.
     trans: f64,
-    reflections: [LayerReflection; MAX_LAYERS],
-    count: usize,
+    /// Where this pass's reflections sit in the tracer's stack (`Tracer::reflections`).
+    reflections: Range<usize>,
     /// The top layer's (perturbed) normal, used for refraction.
     top_normal: Vec3,
 }
@@ -124,7 +125,8 @@ impl<'w> Tracer<'w> {
             t = transmit;
             tir = was_tir;
         }
-        for r in &pass.reflections[..pass.count] {
+        for i in pass.reflections.clone() {
+            let r = self.reflections[i];
             // After total internal reflection the top normal's reflection is already in.
             let same_normal = (pass.top_normal - r.normal).abs().max_component() <= EPSILON;
             if (tir && same_normal) || r.reflec.is_zero() {
@@ -146,6 +148,7 @@ impl<'w> Tracer<'w> {
             self.note(|n| n.term(TermKind::Reflected { layer: r.layer }, added));
             colour += added;
         }
+        self.reflections.truncate(pass.reflections.start);
         TraceColour { rgb: colour, t }
     }
 
@@ -158,8 +161,7 @@ impl<'w> Tracer<'w> {
             colour: Rgb::BLACK,
             filter: Rgb::WHITE,
             trans: 1.0,
-            reflections: [LayerReflection::default(); MAX_LAYERS],
-            count: 0,
+            reflections: self.reflections.len()..self.reflections.len(),
             top_normal: s.raw,
         };
         for (k, layer) in s.layers.iter().enumerate().take(MAX_LAYERS) {
@@ -191,14 +193,14 @@ impl<'w> Tracer<'w> {
                 ior,
                 &c,
             );
-            pass.reflections[pass.count] = LayerReflection {
+            self.reflections.push(LayerReflection {
                 weight: w,
                 normal: n,
                 reflec,
                 inv_exponent: f.reflection.inv_exponent,
                 layer: k,
-            };
-            pass.count += 1;
+            });
+            pass.reflections.end = self.reflections.len();
             let att = if legacy {
                 1.0 - (c.f * c.r.max(c.g).max(c.b) + c.t)
             } else {

@@ -56,6 +56,9 @@ pub struct Tracer<'w> {
     pub(crate) scratch: Vec<Hit<'w>>,
     /// Area-light sample cache (§9.6), reused between shading points.
     pub(crate) area_cache: Vec<Option<Rgb>>,
+    /// The reflections each shading pass in progress still has to trace, innermost last:
+    /// a stack rather than a per-pass array, so shading neither clears nor copies one.
+    pub(crate) reflections: Vec<crate::shading::LayerReflection>,
     /// Set only by `explain`: notes every ray of one pixel.
     pub(crate) recorder: Option<Box<Recorder>>,
 }
@@ -67,6 +70,7 @@ impl<'w> Tracer<'w> {
             stats: Stats::default(),
             scratch: Vec::new(),
             area_cache: Vec::new(),
+            reflections: Vec::new(),
             recorder: None,
         }
     }
