@@ -9,27 +9,38 @@ use crate::math::{Aabb, Ray, Transform, Vec3};
 use crate::stats::Stats;
 use lang::ast::NO_INDEX;
 use lang::source::Span;
+use std::cell::RefCell;
 
 /// One surface crossing in world space.
 #[derive(Clone, Copy, Debug)]
 pub struct Hit<'w> {
     pub t: f64,
     pub point: Vec3,
-    /// Unit geometric normal as the primitive defines it (not yet flipped for `inverse`
-    /// or towards the ray).
-    pub normal: Vec3,
+    /// The primitive's object-space normal, not necessarily unit length: turned into the
+    /// world normal by [`Hit::normal`] only for the hits the tracer keeps.
+    local_normal: Vec3,
     pub leaf: &'w Leaf,
     /// Index into the world's materials: the leaf's, or a mesh face's own.
     pub material: u32,
 }
 
 impl Hit<'_> {
+    /// Unit geometric normal as the primitive defines it (not yet flipped for `inverse`
+    /// or towards the ray).
+    pub fn normal(&self) -> Vec3 {
+        match &self.leaf.transform {
+            Some(tr) => tr.normal(self.local_normal),
+            None => self.local_normal,
+        }
+        .normalize()
+    }
+
     /// The normal with `inverse` applied: POV-Ray negates it for inverted objects.
     pub fn outward_normal(&self) -> Vec3 {
         if self.leaf.inverse {
-            -self.normal
+            -self.normal()
         } else {
-            self.normal
+            self.normal()
         }
     }
 
@@ -127,16 +138,27 @@ impl Leaf {
     }
 
     fn hits_unchecked<'w>(&'w self, ray: &Ray, stats: &mut Stats, out: &mut Vec<Hit<'w>>) {
-        let mut local = LocalHits::default();
+        with_local_hits(|local| self.collect(ray, stats, local, out));
+    }
+
+    /// Intersects the primitive into `local` (empty on entry) and appends the accepted
+    /// hits to `out`.
+    fn collect<'w>(
+        &'w self,
+        ray: &Ray,
+        stats: &mut Stats,
+        local: &mut LocalHits,
+        out: &mut Vec<Hit<'w>>,
+    ) {
         let scale = match &self.transform {
             Some(t) => {
                 let (oray, len) = ray.to_object(t);
                 local.per_world = len;
-                self.geom.intersect(&oray, &mut local);
+                self.geom.intersect(&oray, local);
                 len
             }
             None => {
-                self.geom.intersect(ray, &mut local);
+                self.geom.intersect(ray, local);
                 1.0
             }
         };
@@ -151,14 +173,10 @@ impl Leaf {
 
     /// The hit at world distance `t` with object-space normal `n` and local material.
     fn world_hit<'w>(&'w self, ray: &Ray, t: f64, n: Vec3, material: u32) -> Hit<'w> {
-        let n = match &self.transform {
-            Some(tr) => tr.normal(n),
-            None => n,
-        };
         Hit {
             t,
             point: ray.at(t),
-            normal: n.normalize(),
+            local_normal: n,
             leaf: self,
             material: match material {
                 NO_INDEX => self.material,
@@ -387,6 +405,25 @@ impl Node {
     }
 }
 
+thread_local! {
+    /// Each thread's primitive hit buffer, reused so that no intersection test pays for
+    /// clearing its [`LocalHits::CAPACITY`] slots (shapes only read what they pushed).
+    static LOCAL_HITS: RefCell<LocalHits> = const { RefCell::new(LocalHits::EMPTY) };
+}
+
+/// Runs `f` with an empty [`LocalHits`]: the thread's buffer, or a fresh one should a
+/// shape ever intersect leaves while the buffer is in use.
+fn with_local_hits<R>(f: impl FnOnce(&mut LocalHits) -> R) -> R {
+    LOCAL_HITS.with(|cell| match cell.try_borrow_mut() {
+        Ok(mut local) => {
+            local.len = 0;
+            local.per_world = 1.0;
+            f(&mut local)
+        }
+        Err(_) => f(&mut LocalHits::default()),
+    })
+}
+
 /// Keeps the elements of `v[start..]` that satisfy `keep`, preserving order.
 pub(crate) fn retain_from<T: Copy>(v: &mut Vec<T>, start: usize, mut keep: impl FnMut(&T) -> bool) {
     let mut w = start;
@@ -429,7 +466,7 @@ mod tests {
         );
         assert_eq!(out.len(), 2);
         assert!((out[0].t - 8.0).abs() < 1e-9);
-        assert!((out[0].normal - -Vec3::X).length() < 1e-9);
+        assert!((out[0].normal() - -Vec3::X).length() < 1e-9);
         assert!(leaf.inside(Vec3::new(1.5, 0.0, 10.0)));
     }
 
