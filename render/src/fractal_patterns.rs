@@ -35,33 +35,41 @@ pub fn value(f: &Fractal, q: Vec3) -> f64 {
 /// `z ← z^e + c`, escaping beyond |z|² = 4. Exponents 2, 3 and 4 use POV-Ray's expanded
 /// forms (their rounding differs from the general binomial sum).
 fn power(a0: f64, b0: f64, c: (f64, f64), exponent: u32, n: u32) -> Outcome {
+    // One loop per exponent: choosing the step inside the loop cost a third of the time
+    // of `mandel 10000` (animations/fractalzoom).
+    match exponent {
+        2 => orbit(a0, b0, n, |a, b, a2, b2| (a2 - b2 + c.0, 2.0 * a * b + c.1)),
+        3 => orbit(a0, b0, n, |a, b, a2, b2| {
+            (a2 * a - 3.0 * a * b2 + c.0, 3.0 * a2 * b - b2 * b + c.1)
+        }),
+        4 => orbit(a0, b0, n, |a, b, a2, b2| {
+            (
+                a2 * a2 - 6.0 * a2 * b2 + b2 * b2 + c.0,
+                4.0 * (a2 * a * b - a * b2 * b) + c.1,
+            )
+        }),
+        e => orbit(a0, b0, n, |a, b, _, _| {
+            let (na, nb) = binomial_power(a, b, e as i32);
+            (na + c.0, nb + c.1)
+        }),
+    }
+}
+
+/// Iterates `step(a, b, a², b²)` from (a0, b0) up to `n` times, escaping beyond
+/// |z|² = 4 and keeping the smallest |z|² seen (for the interior colourings).
+#[inline(always)]
+fn orbit(a0: f64, b0: f64, n: u32, step: impl Fn(f64, f64, f64, f64) -> (f64, f64)) -> Outcome {
     let (mut a, mut b) = (a0, b0);
     let (mut a2, mut b2) = (a * a, b * b);
     let mut min_dist2 = a2 + b2;
     for iters in 0..n {
-        match exponent {
-            2 => {
-                b = 2.0 * a * b + c.1;
-                a = a2 - b2 + c.0;
-            }
-            3 => {
-                b = 3.0 * a2 * b - b2 * b + c.1;
-                a = a2 * a - 3.0 * a * b2 + c.0;
-            }
-            4 => {
-                b = 4.0 * (a2 * a * b - a * b2 * b) + c.1;
-                a = a2 * a2 - 6.0 * a2 * b2 + b2 * b2 + c.0;
-            }
-            e => {
-                let (na, nb) = binomial_power(a, b, e as i32);
-                a = na + c.0;
-                b = nb + c.1;
-            }
-        }
+        (a, b) = step(a, b, a2, b2);
         a2 = a * a;
         b2 = b * b;
         let dist2 = a2 + b2;
-        min_dist2 = min_dist2.min(dist2);
+        if dist2 < min_dist2 {
+            min_dist2 = dist2;
+        }
         if dist2 > 4.0 {
             return Outcome::Escaped { iters, a, b };
         }
