@@ -72,7 +72,10 @@ impl Mt19937 {
 
 /// POV-Ray's `Hash3d`: a cube's coordinates (low 12 bits each) through the permutation.
 fn hash3d(x: i32, y: i32, z: i32) -> usize {
-    let h = lang::noise::hash_table();
+    hash3d_in(lang::noise::hash_table(), x, y, z)
+}
+
+fn hash3d_in(h: &[u16; 4096], x: i32, y: i32, z: i32) -> usize {
     let a = h[(x & 0xFFF) as usize] as usize;
     let b = h[a ^ (y & 0xFFF) as usize] as usize;
     h[b ^ (z & 0xFFF) as usize] as usize
@@ -95,6 +98,13 @@ fn feature_point(x: i32, y: i32, z: i32) -> Vec3 {
     Vec3::new(x as f64, y as f64, z as f64) + cube_randoms(x, y, z)
 }
 
+/// [`feature_point`] with the tables already fetched (the crackle search's inner loop).
+fn feature_point_in(h: &[u16; 4096], r: &[f64], x: i32, y: i32, z: i32) -> Vec3 {
+    let seed = hash3d_in(h, x, y, z);
+    let at = |i: usize| r[i % RANDS];
+    Vec3::new(x as f64, y as f64, z as f64) + Vec3::new(at(seed), at(seed + 1), at(seed + 2))
+}
+
 /// The 81 neighbour cubes crackle searches: offsets of at most 2 on each axis with at
 /// most one axis at 2, in POV-Ray's order (x, then y, then z, from −2 up).
 fn neighbours() -> &'static [[i32; 3]] {
@@ -112,6 +122,18 @@ fn neighbours() -> &'static [[i32; 3]] {
                 }
             }
         }
+        t
+    })
+}
+
+/// [`neighbours`] nearest first, each with its place in POV-Ray's order (which breaks
+/// ties between equally near feature points). Near cubes first make the bound of
+/// [`nearest_three`] tight early, so that most far cubes are never hashed.
+fn neighbours_nearest_first() -> &'static [([i32; 3], u8)] {
+    static TABLE: OnceLock<Vec<([i32; 3], u8)>> = OnceLock::new();
+    TABLE.get_or_init(|| {
+        let mut t: Vec<_> = neighbours().iter().zip(0u8..).map(|(&o, i)| (o, i)).collect();
+        t.sort_by_key(|(o, _)| o[0] * o[0] + o[1] * o[1] + o[2] * o[2]);
         t
     })
 }
@@ -138,21 +160,59 @@ fn metric_root(v: f64, metric: f64) -> f64 {
     }
 }
 
+/// For the cubes at offsets −2..=2 from `cube` on one axis, the smallest term
+/// `metric_sum` can get on that axis from coordinate `v` to a point of that cube. A
+/// feature point's coordinate k + r rounds into [k, k + 1], and rounding is monotonic,
+/// so the computed term is never below this one; `None` where no such bound is known.
+fn axis_bounds(v: f64, cube: i32, metric: f64) -> Option<[f64; 5]> {
+    if metric != 2.0 && metric != 1.0 {
+        return None;
+    }
+    Some(std::array::from_fn(|i| {
+        let k = cube.wrapping_add(i as i32 - 2) as f64;
+        let gap = if v < k {
+            k - v
+        } else if v > k + 1.0 {
+            v - (k + 1.0)
+        } else {
+            0.0
+        };
+        if metric == 2.0 {
+            gap * gap
+        } else {
+            gap
+        }
+    }))
+}
+
 /// The three smallest metric sums to the feature points around `p`, and which point is
-/// the nearest (ties keep the first found, as in POV-Ray).
-fn nearest_three(p: Vec3, metric: f64) -> ([f64; 3], Vec3) {
+/// the nearest (ties go to the first in POV-Ray's order, as there). Cubes that cannot
+/// hold a point nearer than those found so far (the nearest with `nearest_only`, else
+/// the third) are skipped: the result is the same as searching all 81.
+fn nearest_three(p: Vec3, metric: f64, nearest_only: bool) -> ([f64; 3], Vec3) {
     let cube = |v: f64| (v - EPSILON).floor() as i32;
     let (fx, fy, fz) = (cube(p.x), cube(p.y), cube(p.z));
-    let points = neighbours()
-        .iter()
-        .map(|o| feature_point(fx + o[0], fy + o[1], fz + o[2]));
+    let bounds = axis_bounds(p.x, fx, metric)
+        .zip(axis_bounds(p.y, fy, metric))
+        .zip(axis_bounds(p.z, fz, metric));
+    let (h, r) = (lang::noise::hash_table(), rands());
     let mut best = [f64::INFINITY; 3];
-    let mut nearest = Vec3::ZERO;
-    for q in points {
+    let (mut nearest, mut nearest_rank) = (Vec3::ZERO, u8::MAX);
+    for &(o, rank) in neighbours_nearest_first() {
+        if let Some(((bx, by), bz)) = &bounds {
+            let floor = bx[(o[0] + 2) as usize] + by[(o[1] + 2) as usize] + bz[(o[2] + 2) as usize];
+            if floor > if nearest_only { best[0] } else { best[2] } {
+                continue;
+            }
+        }
+        let (x, y, z) = (fx.wrapping_add(o[0]), fy.wrapping_add(o[1]), fz.wrapping_add(o[2]));
+        let q = feature_point_in(h, r, x, y, z);
         let s = metric_sum(q - p, metric);
+        if s < best[0] || (s == best[0] && rank < nearest_rank) {
+            (nearest, nearest_rank) = (q, rank);
+        }
         if s < best[0] {
             best = [s, best[0], best[1]];
-            nearest = q;
         } else if s < best[1] {
             best = [best[0], s, best[1]];
         } else if s < best[2] {
@@ -166,7 +226,7 @@ fn nearest_three(p: Vec3, metric: f64) -> ([f64; 3], Vec3) {
 /// `form · (d1, d2, d3)` for the three nearest distances (with `offset` added), or with
 /// `solid` the noise at the nearest feature point, clamped to [0, 1].
 pub fn crackle(p: Vec3, c: &Crackle, generator: u32) -> f64 {
-    let (mut sums, nearest) = nearest_three(p, c.metric);
+    let (mut sums, nearest) = nearest_three(p, c.metric, c.solid);
     if c.offset != 0.0 {
         let extra = if c.metric == 2.0 {
             c.offset * c.offset

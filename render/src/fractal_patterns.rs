@@ -21,10 +21,20 @@ enum Outcome {
 /// The fractal's value at pattern-space point `q`.
 pub fn value(f: &Fractal, q: Vec3) -> f64 {
     let n = f.iterations.min(MAX_ITERATIONS);
-    let outcome = match f.kind {
-        FractalKind::Mandel => power(q.x, q.y, (q.x, q.y), f.exponent, n),
-        FractalKind::Julia { c } => power(q.x, q.y, (c[0], c[1]), f.exponent, n),
-        FractalKind::Magnet { formula, julia } => magnet(q.x, q.y, formula, julia, n),
+    // Interior type 0 is a constant, so a point known never to escape needs no orbit.
+    if f.interior.0 == 0
+        && f.kind == FractalKind::Mandel
+        && f.exponent == 2
+        && in_main_components(q.x, q.y)
+    {
+        return f.interior.1;
+    }
+    // Only interior type 1 reads the smallest |z|²; not tracking it saves a compare and
+    // branch per iteration.
+    let outcome = if f.interior.0 == 1 {
+        iterate::<true>(f, q, n)
+    } else {
+        iterate::<false>(f, q, n)
     };
     match outcome {
         Outcome::Escaped { iters, a, b } => exterior(f, iters, a, b),
@@ -32,23 +42,56 @@ pub fn value(f: &Fractal, q: Vec3) -> f64 {
     }
 }
 
+fn iterate<const MIN: bool>(f: &Fractal, q: Vec3, n: u32) -> Outcome {
+    match f.kind {
+        FractalKind::Mandel => power::<MIN>(q.x, q.y, (q.x, q.y), f.exponent, n),
+        FractalKind::Julia { c } => power::<MIN>(q.x, q.y, (c[0], c[1]), f.exponent, n),
+        FractalKind::Magnet { formula, julia } => magnet(q.x, q.y, formula, julia, n),
+    }
+}
+
+/// How far inside a component's boundary (in its cycle's multiplier, 1 on the boundary)
+/// a point must be for [`in_main_components`] to vouch for it. Rounding moves a
+/// floating-point orbit by about 1e-16 a step; with the multiplier at most 1 − 1e-9 the
+/// attraction keeps it within ~1e-7 of the exact one, far inside the basin.
+const COMPONENT_MARGIN: f64 = 1e-9;
+
+/// Whether c = (x, y) lies well inside the Mandelbrot set's main cardioid or its period-2
+/// disc, where z ← z² + c is attracted to a fixed point or a 2-cycle and never escapes,
+/// whatever the iteration count. Most interior points of a typical view are there, and
+/// each would otherwise cost the full iteration count.
+fn in_main_components(x: f64, y: f64) -> bool {
+    let limit = (1.0 - COMPONENT_MARGIN) * (1.0 - COMPONENT_MARGIN);
+    // The 2-cycle's multiplier is 4(c + 1).
+    if 16.0 * ((x + 1.0) * (x + 1.0) + y * y) < limit {
+        return true;
+    }
+    // The fixed point's multiplier is 1 − √(1 − 4c) (principal root).
+    let (wr, wi) = (1.0 - 4.0 * x, -4.0 * y);
+    let r = wr.hypot(wi);
+    let sr = ((r + wr) * 0.5).sqrt();
+    let si = ((r - wr) * 0.5).sqrt().copysign(wi);
+    let (lr, li) = (1.0 - sr, -si);
+    lr * lr + li * li < limit
+}
+
 /// `z ← z^e + c`, escaping beyond |z|² = 4. Exponents 2, 3 and 4 use POV-Ray's expanded
 /// forms (their rounding differs from the general binomial sum).
-fn power(a0: f64, b0: f64, c: (f64, f64), exponent: u32, n: u32) -> Outcome {
+fn power<const MIN: bool>(a0: f64, b0: f64, c: (f64, f64), exponent: u32, n: u32) -> Outcome {
     // One loop per exponent: choosing the step inside the loop cost a third of the time
     // of `mandel 10000` (animations/fractalzoom).
     match exponent {
-        2 => orbit(a0, b0, n, |a, b, a2, b2| (a2 - b2 + c.0, 2.0 * a * b + c.1)),
-        3 => orbit(a0, b0, n, |a, b, a2, b2| {
+        2 => orbit::<MIN>(a0, b0, n, |a, b, a2, b2| (a2 - b2 + c.0, 2.0 * a * b + c.1)),
+        3 => orbit::<MIN>(a0, b0, n, |a, b, a2, b2| {
             (a2 * a - 3.0 * a * b2 + c.0, 3.0 * a2 * b - b2 * b + c.1)
         }),
-        4 => orbit(a0, b0, n, |a, b, a2, b2| {
+        4 => orbit::<MIN>(a0, b0, n, |a, b, a2, b2| {
             (
                 a2 * a2 - 6.0 * a2 * b2 + b2 * b2 + c.0,
                 4.0 * (a2 * a * b - a * b2 * b) + c.1,
             )
         }),
-        e => orbit(a0, b0, n, |a, b, _, _| {
+        e => orbit::<MIN>(a0, b0, n, |a, b, _, _| {
             let (na, nb) = binomial_power(a, b, e as i32);
             (na + c.0, nb + c.1)
         }),
@@ -56,9 +99,14 @@ fn power(a0: f64, b0: f64, c: (f64, f64), exponent: u32, n: u32) -> Outcome {
 }
 
 /// Iterates `step(a, b, a², b²)` from (a0, b0) up to `n` times, escaping beyond
-/// |z|² = 4 and keeping the smallest |z|² seen (for the interior colourings).
+/// |z|² = 4; with `MIN` it keeps the smallest |z|² seen (for interior type 1).
 #[inline(always)]
-fn orbit(a0: f64, b0: f64, n: u32, step: impl Fn(f64, f64, f64, f64) -> (f64, f64)) -> Outcome {
+fn orbit<const MIN: bool>(
+    a0: f64,
+    b0: f64,
+    n: u32,
+    step: impl Fn(f64, f64, f64, f64) -> (f64, f64),
+) -> Outcome {
     let (mut a, mut b) = (a0, b0);
     let (mut a2, mut b2) = (a * a, b * b);
     let mut min_dist2 = a2 + b2;
@@ -67,7 +115,7 @@ fn orbit(a0: f64, b0: f64, n: u32, step: impl Fn(f64, f64, f64, f64) -> (f64, f6
         a2 = a * a;
         b2 = b * b;
         let dist2 = a2 + b2;
-        if dist2 < min_dist2 {
+        if MIN && dist2 < min_dist2 {
             min_dist2 = dist2;
         }
         if dist2 > 4.0 {
@@ -210,6 +258,42 @@ mod tests {
         assert_eq!(value(&m, Vec3::ZERO), 1.0);
         // (2, 2) escapes on the first step: exterior type 1 gives 0/30.
         assert_eq!(value(&m, Vec3::new(2.0, 2.0, 0.0)), 0.0);
+    }
+
+    #[test]
+    fn main_components_never_escape() {
+        // A grid over the cardioid and the period-2 disc, finest near the neck at −0.75
+        // where points converge slowest: every point vouched for stays bounded.
+        let mut vouched = 0;
+        for (x0, x1, y1) in [(-1.3, 0.3, 0.7), (-0.7503, -0.7496, 0.0003)] {
+            for i in 0..=60 {
+                for j in 0..=30 {
+                    let x = x0 + (x1 - x0) * i as f64 / 60.0;
+                    let y = y1 * j as f64 / 30.0;
+                    if in_main_components(x, y) {
+                        vouched += 1;
+                        let orbit = power::<false>(x, y, (x, y), 2, MAX_ITERATIONS);
+                        assert!(matches!(orbit, Outcome::Bounded { .. }), "({x}, {y})");
+                    }
+                }
+            }
+        }
+        assert!(vouched > 1000, "{vouched}");
+        // Just outside the cusp, the neck and the disc.
+        for (x, y) in [(0.2501, 0.0), (-0.75, 0.001), (-1.2501, 0.0), (0.0, 0.6501)] {
+            assert!(!in_main_components(x, y), "({x}, {y})");
+        }
+    }
+
+    #[test]
+    fn shortcut_agrees_with_the_orbit() {
+        let mut m = fractal(FractalKind::Mandel, 2);
+        m.interior = (0, 0.25);
+        // Inside the cardioid the value is the interior factor, as the full orbit gives.
+        assert_eq!(value(&m, Vec3::new(-0.1, 0.2, 0.0)), 0.25);
+        m.interior = (1, 1.0);
+        let min = value(&m, Vec3::new(-0.1, 0.2, 0.0));
+        assert!(min > 0.0 && min < (0.01f64 + 0.04).sqrt());
     }
 
     #[test]
