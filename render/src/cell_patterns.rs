@@ -132,7 +132,11 @@ fn neighbours() -> &'static [[i32; 3]] {
 fn neighbours_nearest_first() -> &'static [([i32; 3], u8)] {
     static TABLE: OnceLock<Vec<([i32; 3], u8)>> = OnceLock::new();
     TABLE.get_or_init(|| {
-        let mut t: Vec<_> = neighbours().iter().zip(0u8..).map(|(&o, i)| (o, i)).collect();
+        let mut t: Vec<_> = neighbours()
+            .iter()
+            .zip(0u8..)
+            .map(|(&o, i)| (o, i))
+            .collect();
         t.sort_by_key(|(o, _)| o[0] * o[0] + o[1] * o[1] + o[2] * o[2]);
         t
     })
@@ -185,6 +189,18 @@ fn axis_bounds(v: f64, cube: i32, metric: f64) -> Option<[f64; 5]> {
     }))
 }
 
+/// The 3×3×3 block around the point's cube, which [`neighbours_nearest_first`] lists first.
+const INNER_CUBES: usize = 27;
+
+/// A floor for every cube outside the 3×3×3 block: each has an offset of ±2 on some axis
+/// and, the other terms being at least 0, its sum is at least that axis's term.
+fn outer_floor(bx: &[f64; 5], by: &[f64; 5], bz: &[f64; 5]) -> f64 {
+    [bx, by, bz]
+        .iter()
+        .map(|b| b[0].min(b[4]))
+        .fold(f64::INFINITY, f64::min)
+}
+
 /// The three smallest metric sums to the feature points around `p`, and which point is
 /// the nearest (ties go to the first in POV-Ray's order, as there). Cubes that cannot
 /// hold a point nearer than those found so far (the nearest with `nearest_only`, else
@@ -198,14 +214,23 @@ fn nearest_three(p: Vec3, metric: f64, nearest_only: bool) -> ([f64; 3], Vec3) {
     let (h, r) = (lang::noise::hash_table(), rands());
     let mut best = [f64::INFINITY; 3];
     let (mut nearest, mut nearest_rank) = (Vec3::ZERO, u8::MAX);
-    for &(o, rank) in neighbours_nearest_first() {
+    for (i, &(o, rank)) in neighbours_nearest_first().iter().enumerate() {
         if let Some(((bx, by), bz)) = &bounds {
+            let limit = if nearest_only { best[0] } else { best[2] };
+            // After the 3×3×3 block every cube is two away on some axis: one test for all.
+            if i == INNER_CUBES && outer_floor(bx, by, bz) > limit {
+                break;
+            }
             let floor = bx[(o[0] + 2) as usize] + by[(o[1] + 2) as usize] + bz[(o[2] + 2) as usize];
-            if floor > if nearest_only { best[0] } else { best[2] } {
+            if floor > limit {
                 continue;
             }
         }
-        let (x, y, z) = (fx.wrapping_add(o[0]), fy.wrapping_add(o[1]), fz.wrapping_add(o[2]));
+        let (x, y, z) = (
+            fx.wrapping_add(o[0]),
+            fy.wrapping_add(o[1]),
+            fz.wrapping_add(o[2]),
+        );
         let q = feature_point_in(h, r, x, y, z);
         let s = metric_sum(q - p, metric);
         if s < best[0] || (s == best[0] && rank < nearest_rank) {
@@ -306,6 +331,50 @@ mod tests {
     fn crackle_searches_81_cubes() {
         assert_eq!(neighbours().len(), 81);
         assert_eq!(neighbours()[0], [-2, -1, -1]);
+    }
+
+    #[test]
+    fn nearest_first_starts_with_the_inner_block() {
+        let t = neighbours_nearest_first();
+        assert!(t[..INNER_CUBES]
+            .iter()
+            .all(|(o, _)| o.iter().all(|c| c.abs() <= 1)));
+        assert!(t[INNER_CUBES..]
+            .iter()
+            .all(|(o, _)| o.iter().any(|c| c.abs() == 2)));
+    }
+
+    /// The search of all 81 cubes in POV-Ray's order that the pruned one must match.
+    fn nearest_three_exhaustive(p: Vec3, metric: f64) -> ([f64; 3], Vec3) {
+        let cube = |v: f64| (v - EPSILON).floor() as i32;
+        let mut best = [f64::INFINITY; 3];
+        let mut nearest = Vec3::ZERO;
+        for o in neighbours() {
+            let q = feature_point(cube(p.x) + o[0], cube(p.y) + o[1], cube(p.z) + o[2]);
+            let s = metric_sum(q - p, metric);
+            if s < best[0] {
+                (best, nearest) = ([s, best[0], best[1]], q);
+            } else if s < best[1] {
+                best = [best[0], s, best[1]];
+            } else if s < best[2] {
+                best[2] = s;
+            }
+        }
+        (best, nearest)
+    }
+
+    #[test]
+    fn pruned_search_matches_the_full_one() {
+        let mut mt = Mt19937::new(7);
+        let mut coord = || (mt.next() as f64 / 4294967296.0 - 0.5) * 40.0;
+        for _ in 0..2000 {
+            let p = Vec3::new(coord(), coord(), coord());
+            for metric in [1.0, 2.0, 3.0] {
+                let full = nearest_three_exhaustive(p, metric);
+                assert_eq!(nearest_three(p, metric, false), full, "{p:?} {metric}");
+                assert_eq!(nearest_three(p, metric, true).1, full.1, "{p:?} {metric}");
+            }
+        }
     }
 
     #[test]
