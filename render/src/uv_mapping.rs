@@ -1,25 +1,29 @@
-//! `uv_mapping`: the surface coordinates POV-Ray gives spheres, boxes, tori and meshes
-//! (their faces' uv vectors), at which a uv-mapped object's textures are looked up as the
-//! point (u, v, 0); and which textures hold a block-level `uv_mapping` (a pigment,
+//! `uv_mapping`: the surface coordinates POV-Ray gives each shape (`UVCoord`), at which
+//! a uv-mapped object's textures, and block-level `uv_mapping` items, are looked up as
+//! the point (u, v, 0); and which textures hold a block-level `uv_mapping` (a pigment,
 //! normal or texture `{ uv_mapping … }`) and so need that point at every hit.
+//!
+//! Some coordinates depend on what only the intersection knows; the shape leaves it in
+//! the hit's `uv` slot ([`crate::shapes::LocalHits::uv`]):
+//! * mesh, bicubic_patch, parametric: the final (u, v);
+//! * lathe: `segment + w`, w the spline parameter of the hit;
+//! * sor: the segment index, or [`crate::shapes::sor::BASE`] / [`crate::shapes::sor::CAP`] for the closing discs.
+//!
+//! Shapes without coordinates of their own give the world point's (x, y), as POV-Ray's
+//! default `UVCoord` does.
 
 use crate::math::Vec3;
-use crate::shapes::node::Leaf;
-use crate::shapes::Geometry;
+use crate::shapes::{Geometry, Hit};
 use lang::ast::{self, NormalMap, Pattern, PigmentEntry};
 use std::f64::consts::{PI, TAU};
 
-/// Whether `geom` has surface coordinates.
-pub fn supported(geom: &Geometry) -> bool {
-    matches!(
-        geom,
-        Geometry::Sphere(_) | Geometry::Box(_) | Geometry::Torus(_) | Geometry::Mesh(_)
-    )
-}
+/// POV-Ray's `EPSILON`: nearer the axis than this (squared), a point has longitude 0.
+const EPSILON: f64 = 1e-10;
 
-/// The texture point (u, v, 0) of world point `p` on `leaf`; `None` for shapes without
-/// surface coordinates.
-pub fn uv_point(leaf: &Leaf, p: Vec3) -> Option<Vec3> {
+/// The texture point (u, v, 0) of `hit`.
+pub fn uv_point(hit: &Hit) -> Vec3 {
+    let leaf = hit.leaf;
+    let p = hit.point;
     let local = leaf.transform.as_ref().map_or(p, |t| t.inv_point(p));
     let (u, v) = match &leaf.geom {
         Geometry::Sphere(s) => sphere(local - s.centre),
@@ -28,20 +32,15 @@ pub fn uv_point(leaf: &Leaf, p: Vec3) -> Option<Vec3> {
             cube(Vec3::new(d.x / size.x, d.y / size.y, d.z / size.z))
         }
         Geometry::Torus(t) => torus(local, t.major),
-        Geometry::Mesh(m) => {
-            let [u, v] = m.uv_at(local);
-            (u, v)
+        Geometry::Ovus(o) => sphere(local - Vec3::new(0.0, o.top_radius() / 2.0, 0.0)),
+        Geometry::Lathe(l) => (around(local), l.uv_v(hit.uv[0])),
+        Geometry::Sor(s) => (around(local), s.uv_v(local, hit.uv[0])),
+        Geometry::Mesh(_) | Geometry::BicubicPatch(_) | Geometry::Parametric(_) => {
+            (hit.uv[0], hit.uv[1])
         }
-        _ => return None,
+        _ => (p.x, p.y),
     };
-    Some(Vec3::new(u, v, 0.0))
-}
-
-/// The surface point of world point `p` for block-level `uv_mapping`: (u, v, 0), or for
-/// shapes without surface coordinates the world point's (x, y, 0), as POV-Ray's default
-/// `UVCoord`.
-pub fn surface_point(leaf: &Leaf, p: Vec3) -> Vec3 {
-    uv_point(leaf, p).unwrap_or(Vec3::new(p.x, p.y, 0.0))
+    Vec3::new(u, v, 0.0)
 }
 
 /// Whether a block-level `uv_mapping` appears anywhere in `layers`.
@@ -85,25 +84,39 @@ fn sphere(d: Vec3) -> (f64, f64) {
     }
     let (x, y, z) = (d.x / len, d.y / len, d.z / len);
     let phi = 0.5 + y.asin() / PI;
-    let ring = x * x + z * z;
-    let theta = if ring > 1e-10 {
-        let ring = ring.sqrt();
-        let t = if z == 0.0 {
-            if x > 0.0 {
-                0.0
-            } else {
-                PI
-            }
-        } else if z < 0.0 {
-            TAU - (x / ring).acos()
-        } else {
-            (x / ring).acos()
-        };
-        t / TAU
+    let theta = if x * x + z * z > EPSILON {
+        longitude(x, z)
     } else {
         0.0
     };
     (theta, phi)
+}
+
+/// The longitude of a point of a surface of revolution about y (0 on the axis).
+fn around(p: Vec3) -> f64 {
+    if p.x * p.x + p.z * p.z > EPSILON {
+        longitude(p.x, p.z)
+    } else {
+        0.0
+    }
+}
+
+/// The angle of (x, z), off the axis, from +x turning towards +z, as 0..1 (POV-Ray's
+/// acos form, whose rounding differs from atan2's).
+fn longitude(x: f64, z: f64) -> f64 {
+    let ring = (x * x + z * z).sqrt();
+    let t = if z == 0.0 {
+        if x > 0.0 {
+            0.0
+        } else {
+            PI
+        }
+    } else if z < 0.0 {
+        TAU - (x / ring).acos()
+    } else {
+        (x / ring).acos()
+    };
+    t / TAU
 }
 
 /// POV-Ray's cube map of a box: the six faces laid out in a 4 × 3 cross, none mirrored

@@ -305,10 +305,10 @@ impl World {
     pub fn pieces<'w>(&'w self, hit: &Hit<'w>, back: bool) -> Pieces<'w> {
         let leaf = hit.leaf;
         let own = &self.materials[hit.material as usize];
-        let at = leaf.texture_point(hit.point);
+        let at = hit.texture_point();
         if own.uses_uv || matches!(leaf.geom, Geometry::Blob(_)) {
             // Block-level uv_mapping items read it (cheap for blobs, which have no uv).
-            crate::surface_patterns::set_uv(crate::uv_mapping::surface_point(leaf, hit.point));
+            crate::surface_patterns::set_uv(crate::uv_mapping::uv_point(hit));
         }
         let Geometry::Blob(b) = &leaf.geom else {
             return own.pieces(at, back);
@@ -678,7 +678,7 @@ impl Builder {
         leaf.double_illuminate = obj.flags.double_illuminate;
         leaf.light_set = inh.light_set;
         leaf.no_global_lights = obj.flags.no_global_lights;
-        leaf.uv_mapping = obj.flags.uv_mapping && self.uv_supported(&leaf, obj);
+        leaf.uv_mapping = obj.flags.uv_mapping;
         leaf.span = obj.span;
         Some(self.finish_node(Node::Leaf(Box::new(leaf)), obj))
     }
@@ -759,20 +759,6 @@ impl Builder {
                 None
             }
         }
-    }
-
-    /// Whether a `uv_mapping` object's shape has surface coordinates; warns if not (its
-    /// textures are then looked up at the point, untransformed).
-    fn uv_supported(&mut self, leaf: &Leaf, obj: &ast::Object) -> bool {
-        let ok = crate::uv_mapping::supported(&leaf.geom);
-        if !ok {
-            let msg = format!(
-                "uv_mapping on {} is not supported; its textures use the point",
-                leaf.geom.keyword()
-            );
-            self.warnings.add(Diagnostic::warning(msg, obj.span));
-        }
-        ok
     }
 
     /// Applies `inverse` and `clipped_by`.

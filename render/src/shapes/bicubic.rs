@@ -67,6 +67,9 @@ pub struct BicubicPatch {
     v_steps: u32,
     /// Type 1's precomputed subdivision.
     tree: Option<Node>,
+    /// `uv_vectors`: the texture coordinates of the corners (0,0), (0,1), (1,1), (1,0)
+    /// in (u, v).
+    uv_vectors: [[f64; 2]; 4],
     bounds: Aabb,
 }
 
@@ -245,6 +248,7 @@ impl BicubicPatch {
             u_steps: b.u_steps,
             v_steps: b.v_steps,
             tree: None,
+            uv_vectors: b.uv_vectors,
             bounds: Aabb::new(lo, hi),
         };
         if b.patch_type == 1 {
@@ -401,13 +405,29 @@ impl BicubicPatch {
             [(r.u0, r.v0), (r.u1, r.v1), (r.u1, r.v0)],
         );
         for (v, uv) in [first, second] {
-            if let Some((t, n)) = self.triangle_hit(ray, v, uv) {
-                out.push(t, n);
+            if let Some((t, n, at)) = self.triangle_hit(ray, v, uv) {
+                out.push_uv(t, n, self.texture_uv(at));
             }
         }
     }
 
-    fn triangle_hit(&self, ray: &Ray, v: [Vec3; 3], uv: [(f64, f64); 3]) -> Option<(f64, Vec3)> {
+    /// The texture coordinates at patch parameters (u, v): `uv_vectors` blended
+    /// bilinearly, with v running from the first corner to the second (so by default
+    /// the texture's u is the patch's v, along each row of control points).
+    fn texture_uv(&self, (u, v): (f64, f64)) -> [f64; 2] {
+        let st = &self.uv_vectors;
+        let lerp = |a: [f64; 2], b: [f64; 2], k: f64| [0, 1].map(|i| a[i] + k * (b[i] - a[i]));
+        lerp(lerp(st[0], st[1], v), lerp(st[3], st[2], v), u)
+    }
+
+    /// Distance, normal and patch (u, v) of the ray's hit on a triangle of the patch
+    /// whose corners have parameters `uv`.
+    fn triangle_hit(
+        &self,
+        ray: &Ray,
+        v: [Vec3; 3],
+        uv: [(f64, f64); 3],
+    ) -> Option<(f64, Vec3, (f64, f64))> {
         let (b0, b1) = (v[1] - v[0], v[2] - v[0]);
         let n = b0.cross(b1);
         let d = n.dot(n);
@@ -429,9 +449,10 @@ impl BicubicPatch {
             return None;
         }
         let w = [1.0 - a - b, a, b];
-        let mut normal = Vec3::ZERO;
+        let (mut normal, mut at) = (Vec3::ZERO, (0.0, 0.0));
         for (k, &(u, vv)) in uv.iter().enumerate() {
             normal += normal_at(&self.points, u, vv) * w[k];
+            at = (at.0 + u * w[k], at.1 + vv * w[k]);
         }
         let len2 = normal.dot(normal);
         let normal = if len2 > BEZIER_EPSILON {
@@ -439,7 +460,7 @@ impl BicubicPatch {
         } else {
             Vec3::X
         };
-        Some((t, normal))
+        Some((t, normal, at))
     }
 }
 

@@ -82,13 +82,16 @@ impl Lathe {
         if ray2.axis_distance > r2 {
             return;
         }
-        for piece in self.pieces.iter().filter(|pc| ray2.may_reach(pc)) {
+        for (i, piece) in self.pieces.iter().enumerate() {
+            if !ray2.may_reach(piece) {
+                continue;
+            }
             let eqn = self.equation(&piece.seg, &ray2);
             let mut roots = [0.0; MAX_ORDER];
             let sturm = self.sturm && self.kind != SplineKind::Linear;
             let count = polysolve::solve(&eqn, sturm, 0.0, &mut roots);
             for &w in roots[..count].iter().filter(|w| (0.0..=1.0).contains(*w)) {
-                self.push_hits(piece, w, ray, &ray2, out);
+                self.push_hits(piece, (i, w), ray, &ray2, out);
             }
         }
     }
@@ -122,13 +125,22 @@ impl Lathe {
         }
     }
 
-    /// The distances where the ray meets the segment at parameter w: by the height when
-    /// the ray is not horizontal, else by the radius (two crossings).
-    fn push_hits(&self, piece: &Piece, w: f64, ray: &Ray, t: &RayTerms, out: &mut LocalHits) {
+    /// The distances where the ray meets segment `i` at parameter w: by the height when
+    /// the ray is not horizontal, else by the radius (two crossings). Each keeps i + w
+    /// for `uv_mapping`.
+    fn push_hits(
+        &self,
+        piece: &Piece,
+        (i, w): (usize, f64),
+        ray: &Ray,
+        t: &RayTerms,
+        out: &mut LocalHits,
+    ) {
         let s = &piece.seg;
+        let along = i as f64 + w;
         let mut push = |k: f64| {
             if out.in_world_range(k, DEPTH_TOLERANCE) {
-                out.push(k, normal(s, w, ray.at(k)));
+                out.push_uv(k, normal(s, w, ray.at(k)), [along, 0.0]);
             }
         };
         if t.dy.abs() > EPSILON {
@@ -167,6 +179,12 @@ impl Lathe {
                 .count();
         }
         crossings % 2 == 1
+    }
+
+    /// The `uv_mapping` v of a hit at `along` (segment index plus spline parameter):
+    /// the segments share 0..1 equally.
+    pub fn uv_v(&self, along: f64) -> f64 {
+        (along / self.pieces.len() as f64).min(1.0)
     }
 
     pub fn bounds(&self) -> Aabb {

@@ -64,25 +64,6 @@ impl MeshGeometry {
     }
 }
 
-/// The distance of `p` from the plane of triangle a, b, c and its barycentric weights
-/// there, when the projection of `p` lies in the triangle (with POV-Ray's slop of 1e-5).
-fn barycentric(a: Vec3, b: Vec3, c: Vec3, p: Vec3) -> Option<(f64, [f64; 3])> {
-    let (e1, e2, q) = (b - a, c - a, p - a);
-    let n = e1.cross(e2);
-    let area2 = n.dot(n);
-    if area2 == 0.0 {
-        return None;
-    }
-    let wb = q.cross(e2).dot(n) / area2;
-    let wc = e1.cross(q).dot(n) / area2;
-    const SLOP: f64 = 1e-5;
-    if wb < -SLOP || wc < -SLOP || wb + wc > 1.0 + SLOP {
-        return None;
-    }
-    let d = q.dot(n).abs() / area2.sqrt();
-    Some((d, [1.0 - wb - wc, wb, wc]))
-}
-
 /// A face's exact box, tested before the face itself.
 #[inline]
 fn face_box(a: Vec3, b: Vec3, c: Vec3) -> Aabb {
@@ -164,48 +145,18 @@ impl Mesh {
         self
     }
 
-    /// The texture coordinates at object-space point `p` on the surface (Mesh::UVCoord):
-    /// the face's three uv vectors weighted by the barycentric coordinates of `p`. The
-    /// face is found again by a point query, as hits do not carry it; off every face, and
-    /// for a mesh without coordinates, <0, 0>.
-    pub fn uv_at(&self, p: Vec3) -> [f64; 2] {
+    /// The texture coordinates of the hit on face `face` at barycentric (u, v) (as
+    /// `Mesh::UVCoord`): the face's three uv vectors weighted by the barycentric
+    /// coordinates; <0, 0> for a mesh without coordinates.
+    fn face_uv(&self, face: u32, u: f64, v: f64) -> [f64; 2] {
         let Some(uv) = self.uv.as_deref() else {
-            return [0.0; 2];
-        };
-        let Some((face, w)) = self.face_at(p) else {
             return [0.0; 2];
         };
         let corners = uv.faces.get(face as usize).copied().unwrap_or([0; 3]);
         let at = |k: u32| uv.vectors.get(k as usize).copied().unwrap_or([0.0; 2]);
         let [a, b, c] = corners.map(at);
+        let w = [1.0 - u - v, u, v];
         [0, 1].map(|i| w[0] * a[i] + w[1] * b[i] + w[2] * c[i])
-    }
-
-    /// The face nearest `p` among those whose plane passes within a small tolerance of it
-    /// and whose triangle contains it, with the barycentric weights of its vertices.
-    fn face_at(&self, p: Vec3) -> Option<(u32, [f64; 3])> {
-        let g = &*self.geometry;
-        let eps = 1e-6 * (1.0 + p.abs().max_component());
-        // A ray through `p` only as long as the tolerance: it opens the boxes around `p`.
-        let dir = Vec3::new(0.6, 0.48, 0.64);
-        let ray = Ray::new(p - dir * eps, dir);
-        let r = SlabRay::new(&ray);
-        let mut boxes = BoxTests::default();
-        let mut best: Option<(f64, u32, [f64; 3])> = None;
-        g.tree
-            .traverse(&ray, &r, 2.0 * eps, &mut boxes, |leaf, limit, _| {
-                for k in leaf {
-                    let [a, b, c] = g.corners[k].map(|i| g.data.vertices[i as usize]);
-                    let Some((d, w)) = barycentric(a, b, c, p) else {
-                        continue;
-                    };
-                    if d <= eps && best.is_none_or(|(bd, _, _)| d < bd) {
-                        best = Some((d, g.faces[k], w));
-                    }
-                }
-                limit
-            });
-        best.map(|(_, f, w)| (f, w))
     }
 
     /// The nearest crossings, as many as [`LocalHits`] holds (a ray that crosses more
@@ -225,11 +176,13 @@ impl Mesh {
                 near.limit()
             });
         for &(t, face, u, v) in &near.hits[..near.len] {
-            out.push_material(t, g.normal(face, u, v), self.material(face));
+            let (n, uv) = (g.normal(face, u, v), self.face_uv(face, u, v));
+            out.push_face(t, n, self.material(face), uv);
         }
     }
 
-    /// The nearest crossing whose distance `accept`s, as (distance, normal, material):
+    /// The nearest crossing whose distance `accept`s, as (distance, normal, material,
+    /// texture coordinates):
     /// the hit [`Mesh::intersect`]'s list would give first among those accepted, but
     /// found with the traversal limit shrinking to it, so farther subtrees are skipped.
     /// `cull` bounds the accepted distances from above (it may be loose).
@@ -238,7 +191,7 @@ impl Mesh {
         ray: &Ray,
         cull: f64,
         accept: impl Fn(f64) -> bool,
-    ) -> Option<(f64, Vec3, u32)> {
+    ) -> Option<(f64, Vec3, u32, [f64; 2])> {
         let g = &*self.geometry;
         let mut best: Option<(f64, u32, f64, f64)> = None;
         let r = SlabRay::new(ray);
@@ -259,7 +212,8 @@ impl Mesh {
                 limit
             });
         let (t, face, u, v) = best?;
-        Some((t, g.normal(face, u, v), self.material(face)))
+        let uv = self.face_uv(face, u, v);
+        Some((t, g.normal(face, u, v), self.material(face), uv))
     }
 
     /// The world material of face `face`, [`NO_INDEX`] for the object's own.
@@ -379,7 +333,7 @@ mod tests {
     }
 
     #[test]
-    fn uv_is_interpolated_on_the_face_under_the_point() {
+    fn hits_carry_the_uv_interpolated_on_their_face() {
         let data = MeshData {
             vertices: vec![Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::new(1.0, 1.0, 0.0)],
             faces: [[0, 1, 2], [1, 3, 2]]
@@ -397,13 +351,22 @@ mod tests {
         };
         let geometry = Arc::new(MeshGeometry::new(Arc::new(data)));
         let mesh = Mesh::new(geometry, None, Vec::new()).with_uv(Some(Arc::new(uv)));
-        let [u, v] = mesh.uv_at(Vec3::new(0.25, 0.5, 0.0));
+        let down = |x: f64, y: f64| Ray::new(Vec3::new(x, y, 1.0), -Vec3::Z);
+        let mut hits = LocalHits::default();
+        mesh.intersect(&down(0.25, 0.5), &mut hits);
+        let [u, v] = hits.uv[0];
         assert!(
-            (u - 0.5).abs() < 1e-12 && (v - 2.0).abs() < 1e-12,
+            hits.len == 1 && (u - 0.5).abs() < 1e-12 && (v - 2.0).abs() < 1e-12,
             "{u} {v}"
         );
-        assert_eq!(mesh.uv_at(Vec3::new(0.75, 0.75, 0.0)), [9.0, 9.0]);
-        assert_eq!(mesh.uv_at(Vec3::new(0.25, 0.5, 0.5)), [0.0, 0.0]);
+        let nearest = mesh.nearest(&down(0.25, 0.5), f64::INFINITY, |_| true);
+        assert_eq!(nearest.map(|h| h.3), Some(hits.uv[0]));
+        let nearest = mesh.nearest(&down(0.75, 0.75), f64::INFINITY, |_| true);
+        let [u, v] = nearest.map_or([0.0; 2], |h| h.3);
+        assert!(
+            (u - 9.0).abs() < 1e-12 && (v - 9.0).abs() < 1e-12,
+            "{u} {v}"
+        );
     }
 
     #[test]

@@ -50,6 +50,11 @@ pub struct LocalHits {
     pub t: [f64; LocalHits::CAPACITY],
     pub n: [Vec3; LocalHits::CAPACITY],
     pub material: [u32; LocalHits::CAPACITY],
+    /// What `uv_mapping` needs to know of the hit that only the intersection knows (see
+    /// [`crate::uv_mapping`] for each shape's meaning). Written only by the shapes that
+    /// have such data ([`LocalHits::push_uv`], [`LocalHits::push_face`]); other shapes'
+    /// slots hold stale values that nothing reads.
+    pub uv: [[f64; 2]; LocalHits::CAPACITY],
     pub len: usize,
     /// Object-space length of one world unit along the ray (`Ray::to_object`), 1 without
     /// a transform. Shapes whose POV-Ray code tests its depth tolerance in world units
@@ -68,6 +73,7 @@ impl LocalHits {
         t: [0.0; LocalHits::CAPACITY],
         n: [Vec3::ZERO; LocalHits::CAPACITY],
         material: [NO_INDEX; LocalHits::CAPACITY],
+        uv: [[0.0; 2]; LocalHits::CAPACITY],
         len: 0,
         per_world: 1.0,
     };
@@ -96,6 +102,21 @@ impl LocalHits {
             self.material[self.len] = material;
             self.len += 1;
         }
+    }
+
+    /// A hit with its surface data for `uv_mapping`.
+    #[inline]
+    pub fn push_uv(&mut self, t: f64, n: Vec3, uv: [f64; 2]) {
+        self.push_face(t, n, NO_INDEX, uv);
+    }
+
+    /// A mesh face's hit: its own material and its surface data.
+    #[inline]
+    pub fn push_face(&mut self, t: f64, n: Vec3, material: u32, uv: [f64; 2]) {
+        if self.len < Self::CAPACITY {
+            self.uv[self.len] = uv;
+        }
+        self.push_material(t, n, material);
     }
 }
 

@@ -22,9 +22,21 @@ pub struct Hit<'w> {
     pub leaf: &'w Leaf,
     /// Index into the world's materials: the leaf's, or a mesh face's own.
     pub material: u32,
+    /// The primitive's surface data for `uv_mapping` ([`LocalHits::uv`]).
+    pub uv: [f64; 2],
 }
 
 impl Hit<'_> {
+    /// Where the leaf's textures are looked up: the point itself, or (u, v, 0) for a
+    /// `uv_mapping` leaf.
+    pub fn texture_point(&self) -> Vec3 {
+        if self.leaf.uv_mapping {
+            crate::uv_mapping::uv_point(self)
+        } else {
+            self.point
+        }
+    }
+
     /// Unit geometric normal as the primitive defines it (not yet flipped for `inverse`
     /// or towards the ray).
     pub fn normal(&self) -> Vec3 {
@@ -113,16 +125,6 @@ impl Leaf {
         }
     }
 
-    /// Where this leaf's textures are looked up for world point `p`: the point itself,
-    /// or (u, v, 0) for a `uv_mapping` leaf.
-    pub fn texture_point(&self, p: Vec3) -> Vec3 {
-        if self.uv_mapping {
-            crate::uv_mapping::uv_point(self, p).unwrap_or(p)
-        } else {
-            p
-        }
-    }
-
     pub fn hits<'w>(&'w self, ray: &Ray, stats: &mut Stats, out: &mut Vec<Hit<'w>>) {
         if !self.surface.hit(ray, f64::INFINITY) {
             return;
@@ -164,15 +166,17 @@ impl Leaf {
         };
         stats.count_test(self.geom.kind(), local.len > 0);
         for i in 0..local.len {
-            let hit = self.world_hit(ray, local.t[i] / scale, local.n[i], local.material[i]);
+            let (t, n) = (local.t[i] / scale, local.n[i]);
+            let hit = self.world_hit(ray, t, n, local.material[i], local.uv[i]);
             if self.clip.iter().all(|c| c.inside(hit.point)) {
                 out.push(hit);
             }
         }
     }
 
-    /// The hit at world distance `t` with object-space normal `n` and local material.
-    fn world_hit<'w>(&'w self, ray: &Ray, t: f64, n: Vec3, material: u32) -> Hit<'w> {
+    /// The hit at world distance `t` with object-space normal `n`, local material and
+    /// surface data.
+    fn world_hit<'w>(&'w self, ray: &Ray, t: f64, n: Vec3, material: u32, uv: [f64; 2]) -> Hit<'w> {
         Hit {
             t,
             point: ray.at(t),
@@ -182,6 +186,7 @@ impl Leaf {
                 NO_INDEX => self.material,
                 own => own,
             },
+            uv,
         }
     }
 
@@ -208,7 +213,7 @@ impl Leaf {
         let cull = max_t * scale * (1.0 + 1e-9);
         let found = mesh.nearest(&oray, cull, |t| (min_t..max_t).contains(&(t / scale)));
         stats.count_test(self.geom.kind(), found.is_some());
-        Some(found.map(|(t, n, material)| self.world_hit(ray, t / scale, n, material)))
+        Some(found.map(|(t, n, material, uv)| self.world_hit(ray, t / scale, n, material, uv)))
     }
 
     pub fn inside(&self, p: Vec3) -> bool {

@@ -54,6 +54,11 @@ impl Ovus {
         }
     }
 
+    /// `uv_mapping` maps the ovus as a sphere about the point half this high.
+    pub fn top_radius(&self) -> f64 {
+        self.top
+    }
+
     pub fn bounds(&self) -> Aabb {
         let widest = (self.connecting - self.horizontal)
             .max(self.bottom)

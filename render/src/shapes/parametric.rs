@@ -151,7 +151,7 @@ impl Parametric {
         let found = with_stack(|s| self.search(o, d, (near, far), s));
         if let Some((t, uv)) = found {
             let n = with_stack(|s| self.normal(uv, s));
-            out.push(t * scale, n);
+            out.push_uv(t * scale, n, uv);
         }
     }
 

@@ -14,6 +14,11 @@ use lang::ast;
 const DEPTH_TOLERANCE: f64 = 1e-4;
 const EPSILON: f64 = 1e-10;
 
+/// The `uv_mapping` slot of a hit on the base disc, and on the cap disc; a hit on the
+/// curve keeps its segment's index there.
+pub const BASE: f64 = -1.0;
+pub const CAP: f64 = -2.0;
+
 /// r²(y) = a y³ + b y² + c y + d for y in `h`, radius within `r`.
 #[derive(Clone, Copy, Debug)]
 struct Piece {
@@ -81,13 +86,13 @@ impl Sor {
             return;
         }
         self.intersect_discs(ray, out);
-        let mut push = |k: f64, n: Vec3| {
+        let mut push = |k: f64, n: Vec3, segment: usize| {
             if out.in_world_range(k, DEPTH_TOLERANCE) {
-                out.push(k, n);
+                out.push_uv(k, n, [segment as f64, 0.0]);
             }
         };
         let (dy, py) = (d.y, p.y);
-        for piece in &self.pieces {
+        for (i, piece) in self.pieces.iter().enumerate() {
             if !reaches_heights(py, dy, piece.h) {
                 continue;
             }
@@ -104,7 +109,7 @@ impl Sor {
                 let h = py + k * dy;
                 if h >= piece.h.0 && h <= piece.h.1 {
                     let q = ray.at(k);
-                    push(k, Vec3::new(q.x, -0.5 * piece.slope(q.y), q.z));
+                    push(k, Vec3::new(q.x, -0.5 * piece.slope(q.y), q.z), i);
                 }
             }
         }
@@ -119,9 +124,9 @@ impl Sor {
         if d.y.abs() <= EPSILON {
             return;
         }
-        for (r2, y, n) in [
-            (base, self.height.0, -Vec3::Y),
-            (cap, self.height.1, Vec3::Y),
+        for (r2, y, n, which) in [
+            (base, self.height.0, -Vec3::Y, BASE),
+            (cap, self.height.1, Vec3::Y, CAP),
         ] {
             if r2 <= DEPTH_TOLERANCE {
                 continue;
@@ -129,7 +134,7 @@ impl Sor {
             let k = (y - p.y) / d.y;
             let (u, v) = (p.x + k * d.x, p.z + k * d.z);
             if u * u + v * v <= r2 && out.in_world_range(k, DEPTH_TOLERANCE) {
-                out.push(k, n);
+                out.push_uv(k, n, [which, 0.0]);
             }
         }
     }
@@ -147,6 +152,28 @@ impl Sor {
             .iter()
             .find(|pc| p.y >= pc.h.0 && p.y <= pc.h.1)
             .is_some_and(|pc| r2 <= pc.r2(p.y))
+    }
+
+    /// The `uv_mapping` v of object-space point `p` on the part `which` (a segment's
+    /// index, [`BASE`] or [`CAP`]): on the curve the segments share 0..1 equally, each
+    /// by height; the discs, as in POV-Ray, run from -1 at the axis to 0 at the rim
+    /// (base) and from 2 to 1 (cap).
+    pub fn uv_v(&self, p: Vec3, which: f64) -> f64 {
+        let r = (p.x * p.x + p.z * p.z).sqrt();
+        let (base, cap) = self.discs.unwrap_or((0.0, 0.0));
+        if which == BASE {
+            return r / base.sqrt() - 1.0;
+        }
+        if which == CAP {
+            return 2.0 - r / cap.sqrt();
+        }
+        let n = self.pieces.len() as f64;
+        let i = which.max(0.0) as usize;
+        let Some(piece) = self.pieces.get(i) else {
+            return 0.0;
+        };
+        let (h0, h1) = piece.h;
+        ((p.y - h0) / (h1 - h0) + i as f64) / n
     }
 
     pub fn bounds(&self) -> Aabb {
