@@ -3,7 +3,9 @@
 // On a sor, u is the angle about y and v is (segment + height fraction within the
 // segment) / number of segments. The closed base and cap discs get POV-Ray's odd
 // values: v = r/R - 1 on the base (-1 at the axis to 0 at the rim) and 2 - r/R on the
-// cap; seen from above and below (the tilted copies), a checker shows them as rings.
+// cap: the tilted vase shows its cap, the copy turned to face its base to the camera
+// shows the base's rings. (Head-on, because seen obliquely the rim where curve and
+// disc meet sparkles with solver noise in both renderers, at different pixels.)
 
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
@@ -14,7 +16,7 @@ light_source { <6, 2, -8> color rgb 0.35 shadowless }
 
 plane { z, 4 pigment { rgb 0.3 } }
 #declare Vase = sor { 7,
-  <0.0, -0.5>, <0.9, -1.0>, <1.2, -0.4>, <0.6, 0.3>, <0.9, 1.0>, <0.7, 1.4>, <0.2, 2.0>
+  <1.3, -1.5>, <1.2, -1.0>, <1.0, -0.4>, <0.6, 0.3>, <0.9, 1.0>, <0.7, 1.4>, <0.2, 2.0>
 }
 object { Vase
   uv_mapping
@@ -24,5 +26,5 @@ object { Vase
 object { Vase
   uv_mapping
   pigment { checker rgb 1, rgb <0.7, 0.1, 0.1> scale <1/12, 1/8, 1> }
-  rotate <55, -20, 0> scale 0.9 translate <1.6, 0.2, -0.5>
+  rotate <90, 0, 0> scale 0.9 translate <1.6, 0.2, -0.5>
 }
