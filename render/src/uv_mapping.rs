@@ -188,4 +188,13 @@ mod tests {
         let (u, v) = torus(Vec3::new(1.5, 0.0, 0.0), 1.0);
         assert!((u - 0.5).abs() < 1e-12 && (v - 0.5).abs() < 1e-12);
     }
+
+    #[test]
+    fn longitude_turns_from_x_towards_z() {
+        assert_eq!(longitude(1.0, 0.0), 0.0);
+        assert_eq!(longitude(-2.0, 0.0), 0.5);
+        assert!((longitude(0.0, 3.0) - 0.25).abs() < 1e-12);
+        assert!((longitude(0.0, -3.0) - 0.75).abs() < 1e-12);
+        assert_eq!(around(Vec3::new(0.0, 5.0, 0.0)), 0.0);
+    }
 }

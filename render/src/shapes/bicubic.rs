@@ -519,4 +519,23 @@ mod tests {
         let (t, _) = first(&a, Vec3::new(1.5, 1.5, 5.0), -Vec3::Z).unwrap();
         assert!((5.0 - t - 0.5625 * 2.0).abs() < 0.02, "{t}");
     }
+
+    #[test]
+    fn texture_uv_runs_along_the_rows_and_blends_uv_vectors() {
+        let mut p = patch(1, 0.0);
+        // Default corners: the texture's u is the patch's v (along a row), v its u.
+        assert_eq!(p.texture_uv((0.25, 0.75)), [0.75, 0.25]);
+        p.uv_vectors = [[0.0, 0.0], [2.0, 0.0], [2.0, 4.0], [0.0, 4.0]];
+        assert_eq!(p.texture_uv((0.5, 0.5)), [1.0, 2.0]);
+        // The flat patch over [0, 3]² (x from the row index): a hit at x = 0.75, y = 1.5
+        // is at u = 0.25, v = 0.5.
+        let p = patch(1, 0.0);
+        let mut out = LocalHits::default();
+        p.intersect(&Ray::new(Vec3::new(0.75, 1.5, 1.0), -Vec3::Z), &mut out);
+        let [u, v] = out.uv[0];
+        assert!(
+            out.len >= 1 && (u - 0.5).abs() < 1e-9 && (v - 0.25).abs() < 1e-9,
+            "{u} {v}"
+        );
+    }
 }

@@ -370,4 +370,19 @@ mod tests {
             assert!(!s.inside(Vec3::new(0.95, -0.9, 0.0)));
         }
     }
+
+    #[test]
+    fn hits_keep_segment_and_parameter_for_uv() {
+        // Two tube segments: y 0..1 and 1..3. A hit at y = 2 is half way up the second.
+        let l = lathe(SplineKind::Linear, &[[1.0, 0.0], [1.0, 1.0], [1.0, 3.0]]);
+        let mut h = LocalHits::default();
+        l.intersect(&Ray::new(Vec3::new(-5.0, 2.0, 0.0), Vec3::X), &mut h);
+        assert_eq!(h.len, 2);
+        assert!(
+            h.uv[..2].iter().all(|uv| (uv[0] - 1.5).abs() < 1e-9),
+            "{h:?}"
+        );
+        assert!((l.uv_v(1.5) - 0.75).abs() < 1e-12);
+        assert_eq!(l.uv_v(2.5), 1.0);
+    }
 }

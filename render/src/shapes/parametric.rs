@@ -328,6 +328,9 @@ mod tests {
             assert_eq!(out.len, 1);
             assert!((out.t[0] - 5.25).abs() < 5e-3, "{}", out.t[0]);
             assert!(out.n[0].normalize().z.abs() > 0.999);
+            // The hit keeps the (u, v) of the piece it was found in: near (0.1, 0.2).
+            let [u, v] = out.uv[0];
+            assert!((u - 0.1).abs() < 0.01 && (v - 0.2).abs() < 0.01, "{u} {v}");
             let mut miss = LocalHits::default();
             p.intersect(&Ray::new(Vec3::new(0.7, 0.2, -5.0), Vec3::Z), &mut miss);
             assert_eq!(miss.len, 0);

@@ -290,4 +290,28 @@ mod tests {
         }
         assert!(s.radius >= 1.0);
     }
+
+    #[test]
+    fn uv_v_shares_the_segments_and_rings_the_discs() {
+        // Radius 1 from y = 0 to 2 and on to 3: two segments.
+        let s = sor(
+            &[[1.0, -1.0], [1.0, 0.0], [1.0, 2.0], [1.0, 3.0], [1.0, 4.0]],
+            false,
+        );
+        let mut h = LocalHits::default();
+        s.intersect(&Ray::new(Vec3::new(-5.0, 2.5, 0.0), Vec3::X), &mut h);
+        assert!(
+            h.len == 2 && h.uv[..2].iter().all(|uv| uv[0] == 1.0),
+            "{h:?}"
+        );
+        assert!((s.uv_v(Vec3::new(1.0, 1.0, 0.0), 0.0) - 0.25).abs() < 1e-12);
+        assert!((s.uv_v(Vec3::new(0.0, 2.5, 1.0), 1.0) - 0.75).abs() < 1e-12);
+        let mut h = LocalHits::default();
+        s.intersect(&Ray::new(Vec3::new(0.5, 5.0, 0.0), -Vec3::Y), &mut h);
+        let mut which: Vec<f64> = h.uv[..h.len].iter().map(|uv| uv[0]).collect();
+        which.sort_by(f64::total_cmp);
+        assert_eq!(which, [CAP, BASE]);
+        assert!((s.uv_v(Vec3::new(0.5, 0.0, 0.0), BASE) + 0.5).abs() < 1e-12);
+        assert!((s.uv_v(Vec3::new(0.0, 3.0, 0.25), CAP) - 1.75).abs() < 1e-12);
+    }
 }
