@@ -3,12 +3,12 @@
 //! whether it is fully opaque (opaque objects block shadow rays without evaluating their
 //! pigment). A patterned texture resolves at a point into a few weighted [`Piece`]s,
 //! each a layer stack with the (warped) point its pigments and normals are looked up
-//! at; the shader shades each and averages the colours (trace.cpp
-//! `ComputeOneTextureColour`).
+//! at, and the patterned textures' transforms its normals turn through; the shader
+//! shades each and averages the colours (trace.cpp `ComputeOneTextureColour`).
 
 use crate::math::Vec3;
 use crate::noise_patterns::NoiseContext;
-use crate::normal::NormalFn;
+use crate::normal::{NormalFn, TextureWarp};
 use crate::patterns::{self, BlendPick, Lookup, PatternFn};
 use crate::pigment::Pigment;
 use crate::surface_patterns;
@@ -29,8 +29,9 @@ pub struct Layer {
 enum Node {
     Plain(Vec<Layer>),
     Patterned(Box<Patterned>),
-    /// `texture { uv_mapping … }`: the inner texture at the hit's (u, v, 0).
-    UvMapped(Box<Node>),
+    /// `texture { uv_mapping … }`: the inner texture at the hit's (u, v, 0). Its
+    /// transforms move no point but still turn the normals below it.
+    UvMapped(Box<Node>, Option<TextureWarp>),
 }
 
 #[derive(Clone, Debug)]
@@ -41,17 +42,30 @@ struct Patterned {
     /// `material_map`: the image picks an entry by its number (`ImageLookup::material`)
     /// rather than through the blend map.
     by_number: bool,
+    /// How `lookup`'s transforms turn the normals of the textures below.
+    warp: Option<TextureWarp>,
 }
 
 /// Most pieces a patterned texture resolves into; deeper blends merge into the last.
 pub const MAX_PIECES: usize = 8;
 
-/// One layer stack of a resolved texture, its weight, and its texture-space point.
+/// One layer stack of a resolved texture, its weight, its texture-space point, and the
+/// transforms its layers' normals are perturbed under.
 #[derive(Clone, Copy, Debug)]
 pub struct Piece<'a> {
     pub layers: &'a [Layer],
     pub weight: f64,
     pub point: Vec3,
+    pub warp: Option<TextureWarp>,
+}
+
+impl Piece<'_> {
+    /// `layer`'s normal at this piece for unit normal `n` (`n` itself without one).
+    pub fn normal(&self, layer: &Layer, n: Vec3) -> Vec3 {
+        layer.normal.as_ref().map_or(n, |nf| {
+            nf.perturb_under(self.warp.as_ref(), n, self.point)
+        })
+    }
 }
 
 /// The resolved texture at a point (allocation-free).
@@ -73,6 +87,7 @@ impl<'a> Pieces<'a> {
             layers: &[],
             weight: 0.0,
             point: Vec3::ZERO,
+            warp: None,
         };
         Pieces {
             items: [empty; MAX_PIECES],
@@ -146,14 +161,14 @@ impl Material {
     /// world point `p`.
     pub fn pieces(&self, p: Vec3, back: bool) -> Pieces<'_> {
         let mut out = Pieces::new();
-        self.node(back).resolve(p, 1.0, &mut out);
+        self.node(back).resolve(p, 1.0, &mut None, &mut out);
         out
     }
 
     /// Adds this material's pieces at `p`, scaled by `weight`, to `out` (for objects that
     /// blend several materials).
     pub fn add_pieces<'a>(&'a self, p: Vec3, back: bool, weight: f64, out: &mut Pieces<'a>) {
-        self.node(back).resolve(p, weight, out);
+        self.node(back).resolve(p, weight, &mut None, out);
     }
 }
 
@@ -162,42 +177,55 @@ impl Node {
         match self {
             Node::Plain(layers) => layers.iter().all(|l| l.pigment.is_opaque()),
             Node::Patterned(pt) => pt.entries.iter().all(|(_, n)| n.is_opaque()),
-            Node::UvMapped(inner) => inner.is_opaque(),
+            Node::UvMapped(inner, _) => inner.is_opaque(),
         }
     }
 
-    fn resolve<'a>(&'a self, p: Vec3, weight: f64, out: &mut Pieces<'a>) {
+    /// Adds the pieces of this texture at `p` to `out`. `warp` holds the transforms of
+    /// the patterned textures met so far, which the normals below turn through. As in
+    /// POV-Ray, whose list of them only ever grows while one texture is resolved, a
+    /// texture met in one entry stays in it for the entries resolved after.
+    fn resolve<'a>(
+        &'a self,
+        p: Vec3,
+        weight: f64,
+        warp: &mut Option<TextureWarp>,
+        out: &mut Pieces<'a>,
+    ) {
         let pt = match self {
             Node::Plain(layers) => {
                 return out.push(Piece {
                     layers,
                     weight,
                     point: p,
+                    warp: *warp,
                 })
             }
             Node::Patterned(pt) => pt,
-            Node::UvMapped(inner) => {
-                return inner.resolve(surface_patterns::uv_or(p), weight, out);
+            Node::UvMapped(inner, own) => {
+                *warp = TextureWarp::then(*warp, own.as_ref());
+                return inner.resolve(surface_patterns::uv_or(p), weight, warp, out);
             }
         };
+        *warp = TextureWarp::then(*warp, pt.warp.as_ref());
         let q = pt.lookup.point(p);
         if let (true, PatternFn::Image(img)) = (pt.by_number, &pt.lookup.pattern) {
             let i = img.material(q, pt.entries.len());
-            return pt.entries[i].1.resolve(q, weight, out);
+            return pt.entries[i].1.resolve(q, weight, warp, out);
         }
         if let PatternFn::Average = pt.lookup.pattern {
             let weights = patterns::average_weights(pt.entries.iter().map(|(v, _)| *v));
             for (w, (_, node)) in weights.zip(&pt.entries) {
-                node.resolve(q, weight * w, out);
+                node.resolve(q, weight * w, warp, out);
             }
             return;
         }
         match patterns::search_blend_map(&pt.entries, pt.lookup.value(q)) {
             None => {}
-            Some(BlendPick::One(i)) => pt.entries[i].1.resolve(q, weight, out),
+            Some(BlendPick::One(i)) => pt.entries[i].1.resolve(q, weight, warp, out),
             Some(BlendPick::Two { prev, cur, f }) => {
-                pt.entries[cur].1.resolve(q, weight * f, out);
-                pt.entries[prev].1.resolve(q, weight * (1.0 - f), out);
+                pt.entries[cur].1.resolve(q, weight * f, warp, out);
+                pt.entries[prev].1.resolve(q, weight * (1.0 - f), warp, out);
             }
         }
     }
@@ -236,7 +264,8 @@ fn compile_patterned(
 ) -> Option<Node> {
     if let ast::Pattern::UvMapping = tp.pattern {
         let inner = compile_node(tp.list.first()?, noise, warnings);
-        return Some(Node::UvMapped(Box::new(inner)));
+        let warp = TextureWarp::of(std::iter::once(tp.transform.inverse()));
+        return Some(Node::UvMapped(Box::new(inner), warp));
     }
     let Some(lookup) = Lookup::new(&tp.pattern, &tp.modifiers, &tp.transform, noise, warnings)
     else {
@@ -263,10 +292,12 @@ fn compile_patterned(
     if entries.is_empty() {
         return None;
     }
+    let warp = TextureWarp::of(lookup.inverse_transforms());
     Some(Node::Patterned(Box::new(Patterned {
         lookup,
         entries,
         by_number,
+        warp,
     })))
 }
 

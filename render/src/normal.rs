@@ -5,9 +5,11 @@
 //! ripples, waves, quilted, facets) add their own vector (`noise_normals`); every other
 //! pattern is sampled at four points of a small tetrahedron around the warped hit point
 //! and, through an optional `slope_map`, tilts the normal by `-5 · amount · value` along
-//! each tetrahedron direction.
+//! each tetrahedron direction. A layer under patterned textures is perturbed in their
+//! pattern space: the normal is turned through their transforms first and back after
+//! ([`TextureWarp`], trace.cpp's `warps` list).
 
-use crate::math::Vec3;
+use crate::math::{Transform, Vec3};
 use crate::noise_normals;
 use crate::noise_patterns::NoiseContext;
 use crate::patterns::{self, single, BlendPick, Lookup, PatternFn};
@@ -26,6 +28,32 @@ const PYRAMID: [Vec3; 4] = [
 ];
 /// Default `accuracy`.
 const DELTA: f64 = 0.02;
+
+/// The transforms of the patterned textures (also `texture { uv_mapping … }`) above a
+/// layer stack, composed in the order the shader met them. Only their linear part turns
+/// normals, and since every step is normalised, one composed transform turns them the
+/// same way as the chain.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TextureWarp(Transform);
+
+impl TextureWarp {
+    /// One patterned texture's transforms (texture → pattern space, in the order
+    /// `Warp_Normal` applies them); `None` when together they do not turn normals.
+    pub fn of(transforms: impl Iterator<Item = Transform>) -> Option<TextureWarp> {
+        let t = transforms.fold(Transform::IDENTITY, |acc, t| acc.then(&t));
+        let turns = (0..3).any(|i| (0..3).any(|j| t.m[i][j] != f64::from(u8::from(i == j))));
+        turns.then_some(TextureWarp(t))
+    }
+
+    /// `outer` followed by `inner` (a texture met below the ones `outer` holds).
+    pub fn then(outer: Option<TextureWarp>, inner: Option<&TextureWarp>) -> Option<TextureWarp> {
+        match (outer, inner) {
+            (Some(o), Some(i)) => Some(TextureWarp(o.0.then(&i.0))),
+            (o, None) => o,
+            (None, Some(i)) => Some(*i),
+        }
+    }
+}
 
 #[derive(Clone, Debug)]
 enum Map {
@@ -113,6 +141,16 @@ impl NormalFn {
         }
         let np = self.perturb_pattern_space(nt.normalize(), q);
         self.unwarp(np)
+    }
+
+    /// [`NormalFn::perturb`] for a layer under patterned textures whose transforms are
+    /// `warp`: perturbed in their space and turned back.
+    pub fn perturb_under(&self, warp: Option<&TextureWarp>, n: Vec3, p: Vec3) -> Vec3 {
+        let Some(TextureWarp(t)) = warp else {
+            return self.perturb(n, p);
+        };
+        let np = self.perturb(t.normal(n).normalize(), p);
+        t.inverse().normal(np).normalize()
     }
 
     /// Pattern space → texture space, normalised (`UnWarp_Normal`).

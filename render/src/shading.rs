@@ -7,6 +7,7 @@ use crate::explain::{LightOutcome, TermKind};
 use crate::interior;
 use crate::lighting::Light;
 use crate::material::Layer;
+use crate::normal::TextureWarp;
 use crate::math::{Ray, Vec3};
 use crate::shapes::Hit;
 use crate::surface_patterns::{self, HitGuard, SurfaceHit};
@@ -43,6 +44,8 @@ struct Surface<'a> {
     /// Where the layers' pigments and normals are looked up (the hit point, or for a
     /// patterned texture the point its pattern warped).
     tex_point: Vec3,
+    /// The patterned textures' transforms the layers' normals turn through.
+    warp: Option<TextureWarp>,
     ray: &'a Ray,
 }
 
@@ -94,6 +97,7 @@ impl<'w> Tracer<'w> {
                 depth: hit.t,
                 layers: piece.layers,
                 tex_point: piece.point,
+                warp: piece.warp,
                 ray,
             };
             if pieces.as_slice().len() == 1 {
@@ -170,7 +174,7 @@ impl<'w> Tracer<'w> {
             }
             let n = match &layer.normal {
                 Some(nf) => {
-                    let n = nf.perturb(s.raw, s.tex_point);
+                    let n = nf.perturb_under(s.warp.as_ref(), s.raw, s.tex_point);
                     surface_patterns::perturbed(n);
                     n
                 }

@@ -133,10 +133,7 @@ impl<'w> Tracer<'w> {
                     if int.caustics != 0.0 {
                         // Fake caustics follow the layer's perturbed normal (of the side
                         // facing back along the shadow ray), as POV-Ray's do.
-                        let ln = layer
-                            .normal
-                            .as_ref()
-                            .map_or(n, |nf| nf.perturb(n, piece.point));
+                        let ln = piece.normal(layer, n);
                         through = through * (1.0 + ln.dot(ray.dir).abs().powf(int.caustics * 45.0));
                     }
                 }
