@@ -62,9 +62,10 @@ pub struct Piece<'a> {
 impl Piece<'_> {
     /// `layer`'s normal at this piece for unit normal `n` (`n` itself without one).
     pub fn normal(&self, layer: &Layer, n: Vec3) -> Vec3 {
-        layer.normal.as_ref().map_or(n, |nf| {
-            nf.perturb_under(self.warp.as_ref(), n, self.point)
-        })
+        layer
+            .normal
+            .as_ref()
+            .map_or(n, |nf| nf.perturb_under(self.warp.as_ref(), n, self.point))
     }
 }
 
@@ -378,6 +379,44 @@ mod tests {
         let red = weights.iter().find(|(c, _)| *c == RED).unwrap().1;
         let blue = weights.iter().find(|(c, _)| *c == BLUE).unwrap().1;
         assert!((red - 0.75).abs() < 1e-9 && (blue - 0.25).abs() < 1e-9);
+    }
+
+    #[test]
+    fn normals_below_a_patterned_texture_turn_with_it_and_the_next_entry_keeps_that() {
+        let turned = Transform::rotate(Vec3::new(0.0, 0.0, 90.0));
+        let pattern = |pattern, list, map, transform| {
+            Some(Box::new(TexturePattern {
+                pattern,
+                list,
+                map,
+                modifiers: PatternModifiers::default(),
+                transform,
+            }))
+        };
+        let mut checker = Material::default_texture();
+        checker[0].pattern = pattern(
+            Pattern::Checker,
+            vec![plain(RED), plain(BLUE)],
+            vec![],
+            turned,
+        );
+        let mut t = Material::default_texture();
+        t[0].pattern = pattern(
+            Pattern::Gradient(Vec3::X),
+            vec![],
+            vec![(0.0, plain(RED)), (1.0, checker)],
+            Transform::IDENTITY,
+        );
+        let noise = Arc::new(NoiseContext::new(2, 10));
+        let m = Material::compile(&t, None, &noise, &mut Vec::new());
+        let warp = TextureWarp::of(std::iter::once(turned.inverse()));
+        let alone = m.pieces(Vec3::ZERO, false);
+        assert_eq!(alone.as_slice()[0].warp, None);
+        // Between the entries the checker (upper) is resolved first, and its warp stays
+        // for the plain lower entry.
+        let both = m.pieces(Vec3::new(0.5, 0.25, 0.25), false);
+        assert_eq!(both.as_slice().len(), 2);
+        assert!(both.as_slice().iter().all(|p| p.warp == warp));
     }
 
     #[test]

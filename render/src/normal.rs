@@ -255,6 +255,33 @@ mod tests {
     }
 
     #[test]
+    fn only_transforms_that_turn_normals_make_a_texture_warp() {
+        let moved = Transform::translate(Vec3::new(1.0, 2.0, 3.0));
+        assert_eq!(TextureWarp::of(std::iter::once(moved)), None);
+        let turned = Transform::rotate(Vec3::new(0.0, 0.0, 90.0));
+        assert!(TextureWarp::of([moved, turned].into_iter()).is_some());
+        let w = TextureWarp::of(std::iter::once(turned));
+        assert_eq!(TextureWarp::then(None, w.as_ref()), w);
+        assert_eq!(TextureWarp::then(w, None), w);
+    }
+
+    #[test]
+    fn a_texture_warp_turns_the_perturbation_back_with_it() {
+        let f = normal(Pattern::Gradient(Vec3::X), 0.5);
+        let p = Vec3::new(0.5, 0.0, 0.0);
+        let plain = f.perturb_under(None, Vec3::Z, p);
+        assert!(plain.x < -0.01 && plain.y.abs() < 1e-6, "{plain:?}");
+        // Texture space to pattern space turns x to y and y to -x, so the pattern's -x
+        // tilt is the texture's +y.
+        let w = TextureWarp::of(std::iter::once(Transform::rotate(Vec3::new(
+            0.0, 0.0, 90.0,
+        ))));
+        let turned = f.perturb_under(w.as_ref(), Vec3::Z, p);
+        assert!(turned.y > 0.01 && turned.x.abs() < 1e-6, "{turned:?}");
+        assert!((turned.y + plain.x).abs() < 1e-6 && (turned.length() - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
     fn unsupported_patterns_warn() {
         let n = ast::Normal {
             pattern: Pattern::Unsupported {
