@@ -29,9 +29,16 @@ pub struct Layer {
 enum Node {
     Plain(Vec<Layer>),
     Patterned(Box<Patterned>),
-    /// `texture { uv_mapping … }`: the inner texture at the hit's (u, v, 0). Its
-    /// transforms move no point but still turn the normals below it.
-    UvMapped(Box<Node>, Option<TextureWarp>),
+    /// `texture { uv_mapping … }`: the inner texture at the hit's (u, v, 0).
+    UvMapped(Box<UvMapped>),
+}
+
+#[derive(Clone, Debug)]
+struct UvMapped {
+    inner: Node,
+    /// The uv-mapped texture's transforms move no point but still turn the normals
+    /// below it.
+    warp: Option<TextureWarp>,
 }
 
 #[derive(Clone, Debug)]
@@ -178,7 +185,7 @@ impl Node {
         match self {
             Node::Plain(layers) => layers.iter().all(|l| l.pigment.is_opaque()),
             Node::Patterned(pt) => pt.entries.iter().all(|(_, n)| n.is_opaque()),
-            Node::UvMapped(inner, _) => inner.is_opaque(),
+            Node::UvMapped(uv) => uv.inner.is_opaque(),
         }
     }
 
@@ -203,9 +210,11 @@ impl Node {
                 })
             }
             Node::Patterned(pt) => pt,
-            Node::UvMapped(inner, own) => {
-                *warp = TextureWarp::then(*warp, own.as_ref());
-                return inner.resolve(surface_patterns::uv_or(p), weight, warp, out);
+            Node::UvMapped(uv) => {
+                *warp = TextureWarp::then(*warp, uv.warp.as_ref());
+                return uv
+                    .inner
+                    .resolve(surface_patterns::uv_or(p), weight, warp, out);
             }
         };
         *warp = TextureWarp::then(*warp, pt.warp.as_ref());
@@ -266,7 +275,7 @@ fn compile_patterned(
     if let ast::Pattern::UvMapping = tp.pattern {
         let inner = compile_node(tp.list.first()?, noise, warnings);
         let warp = TextureWarp::of(std::iter::once(tp.transform.inverse()));
-        return Some(Node::UvMapped(Box::new(inner), warp));
+        return Some(Node::UvMapped(Box::new(UvMapped { inner, warp })));
     }
     let Some(lookup) = Lookup::new(&tp.pattern, &tp.modifiers, &tp.transform, noise, warnings)
     else {
