@@ -1,28 +1,36 @@
 //! A bounding volume hierarchy: binary, built with the surface area heuristic
-//! ([`build`]), with each node holding its children's outward-rounded `f32` boxes in one
-//! cache line ([`node`]), traversed nearest child first with a shrinking distance limit.
-//! [`Tree`] is the bare hierarchy whose leaves are ranges of a leaf order the caller
-//! lays its own data out in (meshes keep their triangles so); [`Bvh`] adds the items'
-//! exact boxes, tested before an item is visited, for the top-level objects.
+//! ([`build`]), then collapsed into nodes of four children tested together in `f32`
+//! with outward rounding ([`wide`]), traversed nearest child first with a shrinking
+//! distance limit. [`Tree`] is the bare hierarchy whose leaves are ranges of a leaf
+//! order the caller lays its own data out in (meshes keep their triangles so); [`Bvh`]
+//! adds the items' exact boxes, tested before an item is visited, for the top-level
+//! objects.
 
 mod build;
 mod node;
+mod wide;
 
 use self::build::MAX_DEPTH;
-pub use self::node::SlabRay;
-use self::node::{Child, Node};
+use self::node::Child;
+pub use self::wide::SlabRay;
+use self::wide::{limit32, Wide, WIDTH};
 use super::BoxTests;
 use crate::math::{Aabb, Ray};
 use std::ops::Range;
 
-/// Entries of the traversal stack: one per level at most, and the builder bounds the
-/// depth, so it never fills.
-const STACK: usize = MAX_DEPTH + 1;
+/// Traversal stack entries that cover the trees of ordinary scenes (a million-triangle
+/// mesh needs about forty).
+const SHORT_STACK: usize = 64;
+/// Entries any tree can need: a visit leaves at most `WIDTH - 1` lanes pending, and a
+/// wide node spans at least one level of the binary tree, whose depth the builder bounds.
+const LONG_STACK: usize = (WIDTH - 1) * (MAX_DEPTH + 1);
 
 #[derive(Clone, Debug)]
 pub struct Tree {
-    nodes: Vec<Node>,
+    nodes: Vec<Wide>,
     root: Child,
+    /// The most entries the traversal stack holds at once.
+    stack: usize,
     /// The exact union of the items' boxes, tested first.
     bounds: Aabb,
 }
@@ -32,6 +40,7 @@ impl Default for Tree {
         Tree {
             nodes: Vec::new(),
             root: Child::default(),
+            stack: 0,
             bounds: Aabb::EMPTY,
         }
     }
@@ -45,11 +54,23 @@ impl Tree {
             return (Tree::default(), Vec::new());
         }
         let b = build::build(n, bounds_of);
-        let tree = Tree {
-            nodes: b.nodes,
+        let mut tree = Tree {
+            nodes: Vec::new(),
             root: b.root,
+            stack: 0,
             bounds: b.bounds,
         };
+        if !b.root.is_leaf() {
+            let wide = wide::collapse(&b.nodes, b.root);
+            assert!(
+                wide.stack <= LONG_STACK,
+                "BVH stack {} past its bound",
+                wide.stack
+            );
+            tree.nodes = wide.nodes;
+            tree.stack = wide.stack;
+            tree.root = Child { index: 0, count: 0 };
+        }
         (tree, b.order)
     }
 
@@ -60,17 +81,15 @@ impl Tree {
 
     /// Calls `leaf(positions, limit, boxes)` for every leaf whose box the ray `r` (made
     /// from `ray`) meets before `limit`, nearer subtrees first; `leaf` returns the new
-    /// limit (the nearest hit so far), which is also returned. Kept out of line: inlined
-    /// into `Mesh::intersect`, the node test lost its vector form and the primary-ray
-    /// benchmark took 16% more instructions.
-    #[inline(never)]
+    /// limit (the nearest hit so far), which is also returned.
+    #[inline]
     pub fn traverse(
         &self,
         ray: &Ray,
         r: &SlabRay,
-        mut limit: f64,
+        limit: f64,
         boxes: &mut BoxTests,
-        mut leaf: impl FnMut(Range<usize>, f64, &mut BoxTests) -> f64,
+        leaf: impl FnMut(Range<usize>, f64, &mut BoxTests) -> f64,
     ) -> f64 {
         if !self.root.is_leaf() && self.nodes.is_empty() {
             return limit;
@@ -78,37 +97,59 @@ impl Tree {
         if !boxes.hit(&self.bounds, ray, limit) {
             return limit;
         }
-        let mut stack = [(Child::default(), 0.0f64); STACK];
+        if self.stack <= SHORT_STACK {
+            self.walk::<SHORT_STACK>(r, limit, boxes, leaf)
+        } else {
+            self.walk::<LONG_STACK>(r, limit, boxes, leaf)
+        }
+    }
+
+    /// [`Tree::traverse`] below the bounds test with a stack of `N` entries. Kept out
+    /// of line: inlined into `Mesh::intersect`, the node test lost its vector form.
+    #[inline(never)]
+    fn walk<const N: usize>(
+        &self,
+        r: &SlabRay,
+        mut limit: f64,
+        boxes: &mut BoxTests,
+        mut leaf: impl FnMut(Range<usize>, f64, &mut BoxTests) -> f64,
+    ) -> f64 {
+        let mut stack = [(Child::default(), 0.0f32); N];
         let mut top = 0;
         let mut cur = self.root;
+        let mut limit32 = limit32(limit);
         loop {
             if cur.is_leaf() {
                 let first = cur.index as usize;
-                limit = leaf(first..first + cur.count as usize, limit, boxes);
+                let l = leaf(first..first + cur.count as usize, limit, boxes);
+                if l != limit {
+                    limit = l;
+                    limit32 = self::limit32(l);
+                }
             } else {
                 let node = &self.nodes[cur.index as usize];
-                let [c0, c1] = node.children;
-                match count_hits(boxes, node.hit(r, limit)) {
-                    [Some(t0), Some(t1)] => {
-                        let (near, far) = if t0 <= t1 {
-                            (c0, (c1, t1))
-                        } else {
-                            (c1, (c0, t0))
-                        };
-                        stack[top] = far;
-                        top += 1;
-                        cur = near;
-                        continue;
+                let (t, mask) = node.hit(r, limit32);
+                boxes.tested += u64::from(node.len());
+                boxes.passed += u64::from(mask.count_ones());
+                if mask != 0 {
+                    // The hit lanes, farthest first: all but the nearest are pushed.
+                    let mut hits = [(Child::default(), 0.0f32); WIDTH];
+                    let mut n = 0;
+                    for (k, hit) in t.iter().enumerate() {
+                        if mask & (1 << k) != 0 {
+                            let mut j = n;
+                            while j > 0 && hits[j - 1].1 < *hit {
+                                hits[j] = hits[j - 1];
+                                j -= 1;
+                            }
+                            hits[j] = (node.children[k], *hit);
+                            n += 1;
+                        }
                     }
-                    [Some(_), None] => {
-                        cur = c0;
-                        continue;
-                    }
-                    [None, Some(_)] => {
-                        cur = c1;
-                        continue;
-                    }
-                    [None, None] => {}
+                    stack[top..top + n - 1].copy_from_slice(&hits[..n - 1]);
+                    top += n - 1;
+                    cur = hits[n - 1].0;
+                    continue;
                 }
             }
             // Pop the nearest pending subtree the shrunken limit still reaches.
@@ -118,24 +159,13 @@ impl Tree {
                 }
                 top -= 1;
                 let (child, entry) = stack[top];
-                if entry <= limit {
+                if entry <= limit32 {
                     cur = child;
                     break;
                 }
             }
         }
     }
-}
-
-#[inline(always)]
-fn count_hits(boxes: &mut BoxTests, hits: [Option<f64>; 2]) -> [Option<f64>; 2] {
-    boxes.tested += 2;
-    for h in &hits {
-        if h.is_some() {
-            boxes.passed += 1;
-        }
-    }
-    hits
 }
 
 /// A [`Tree`] over items with exact boxes, each box tested before its item is visited.
