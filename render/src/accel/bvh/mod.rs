@@ -132,23 +132,13 @@ impl Tree {
                 boxes.tested += u64::from(node.len());
                 boxes.passed += u64::from(mask.count_ones());
                 if mask != 0 {
-                    // The hit lanes, farthest first: all but the nearest are pushed.
-                    let mut hits = [(Child::default(), 0.0f32); WIDTH];
-                    let mut n = 0;
-                    for (k, hit) in t.iter().enumerate() {
-                        if mask & (1 << k) != 0 {
-                            let mut j = n;
-                            while j > 0 && hits[j - 1].1 < *hit {
-                                hits[j] = hits[j - 1];
-                                j -= 1;
-                            }
-                            hits[j] = (node.children[k], *hit);
-                            n += 1;
-                        }
-                    }
-                    stack[top..top + n - 1].copy_from_slice(&hits[..n - 1]);
-                    top += n - 1;
-                    cur = hits[n - 1].0;
+                    let lanes = Lanes {
+                        t: &t,
+                        children: &node.children,
+                    };
+                    let (near, pending) = lanes.order(mask, &mut stack[top..]);
+                    top += pending;
+                    cur = near;
                     continue;
                 }
             }
@@ -165,6 +155,57 @@ impl Tree {
                 }
             }
         }
+    }
+}
+
+/// The lanes of a node the ray entered, with their entry distances.
+struct Lanes<'a> {
+    t: &'a [f32; WIDTH],
+    children: &'a [Child; WIDTH],
+}
+
+impl Lanes<'_> {
+    /// Of the lanes in `mask` (not empty), returns the nearest and pushes the others
+    /// onto `stack` farthest first, returning how many. One and two hits, the common
+    /// cases, skip the sort.
+    #[inline(always)]
+    fn order(&self, mask: u32, stack: &mut [(Child, f32)]) -> (Child, usize) {
+        let lane = |k: u32| (self.children[k as usize], self.t[k as usize]);
+        let mut m = mask;
+        let first = lane(m.trailing_zeros());
+        m &= m - 1;
+        if m == 0 {
+            return (first.0, 0);
+        }
+        let second = lane(m.trailing_zeros());
+        m &= m - 1;
+        if m == 0 {
+            let (near, far) = if first.1 <= second.1 {
+                (first, second)
+            } else {
+                (second, first)
+            };
+            stack[0] = far;
+            return (near.0, 1);
+        }
+        let mut hits = [first, second, first, first];
+        if hits[0].1 < hits[1].1 {
+            hits.swap(0, 1);
+        }
+        let mut n = 2;
+        while m != 0 {
+            let hit = lane(m.trailing_zeros());
+            m &= m - 1;
+            let mut j = n;
+            while j > 0 && hits[j - 1].1 < hit.1 {
+                hits[j] = hits[j - 1];
+                j -= 1;
+            }
+            hits[j] = hit;
+            n += 1;
+        }
+        stack[..n - 1].copy_from_slice(&hits[..n - 1]);
+        (hits[n - 1].0, n - 1)
     }
 }
 

@@ -201,11 +201,12 @@ pub fn collapse(nodes: &[Node], root: Child) -> Collapsed {
     let mut work = vec![(root.index, 0usize, 0usize)];
     let mut stack = 0;
     while let Some((b, slot, pending)) = work.pop() {
-        let mut lanes = open(nodes, b);
+        let (mut lanes, n) = open(nodes, b);
+        let lanes = &mut lanes[..n];
         // A visit pushes all its hit lanes but one.
-        let pending = pending + lanes.len() - 1;
+        let pending = pending + n - 1;
         stack = stack.max(pending);
-        for lane in &mut lanes {
+        for lane in lanes.iter_mut() {
             if !lane.1.is_leaf() {
                 let s = out.len();
                 out.push(Wide::new(&[]));
@@ -216,28 +217,28 @@ pub fn collapse(nodes: &[Node], root: Child) -> Collapsed {
                 };
             }
         }
-        out[slot] = Wide::new(&lanes);
+        out[slot] = Wide::new(lanes);
     }
     Collapsed { nodes: out, stack }
 }
 
-/// The lanes of the wide node standing for binary node `b`.
-fn open(nodes: &[Node], b: u32) -> Vec<(Box32, Child)> {
+/// The lanes of the wide node standing for binary node `b`, and how many there are.
+fn open(nodes: &[Node], b: u32) -> ([(Box32, Child); WIDTH], usize) {
     let node = &nodes[b as usize];
-    let mut lanes: Vec<(Box32, Child)> = (0..2).map(|c| node.child(c)).collect();
-    while lanes.len() < WIDTH {
-        let widest = lanes
-            .iter()
-            .enumerate()
-            .filter(|(_, l)| !l.1.is_leaf())
-            .max_by(|x, y| x.1 .0.half_area().total_cmp(&y.1 .0.half_area()))
-            .map(|(k, _)| k);
+    let mut lanes = [node.child(0), node.child(1), node.child(0), node.child(0)];
+    let mut n = 2;
+    while n < WIDTH {
+        let widest = (0..n)
+            .filter(|&k| !lanes[k].1.is_leaf())
+            .max_by(|&x, &y| lanes[x].0.half_area().total_cmp(&lanes[y].0.half_area()));
         let Some(k) = widest else { break };
         let inner = &nodes[lanes[k].1.index as usize];
+        lanes.copy_within(k + 1..n, k + 2);
         lanes[k] = inner.child(0);
-        lanes.insert(k + 1, inner.child(1));
+        lanes[k + 1] = inner.child(1);
+        n += 1;
     }
-    lanes
+    (lanes, n)
 }
 
 #[cfg(test)]
