@@ -11,7 +11,7 @@ use crate::shapes::Hit;
 use crate::stats::RayKind;
 use crate::surface_patterns::{HitGuard, SurfaceHit};
 use crate::trace::{RayState, TraceColour, Tracer};
-use crate::world::Visibility;
+use crate::world::{Blocker, Reach, Visibility};
 
 /// Shadow rays ignore blockers this close to the surface or to the light.
 const SHADOW_TOLERANCE: f64 = 1e-3;
@@ -39,50 +39,111 @@ impl<'w> Tracer<'w> {
     }
 
     /// TracePointLightShadowRay; with `fog`, each segment the ray crosses outside solid
-    /// objects is dimmed by the fog (ComputeShadowMedia).
+    /// objects is dimmed by the fog (ComputeShadowMedia). The blockers come from one
+    /// search of the scene where it allows ([`World::blockers`]).
     fn point_shadow(
         &mut self,
         p: Vec3,
         lray: &LightRay,
-        mut colour: Rgb,
-        mut interiors: InteriorList,
+        colour: Rgb,
+        interiors: InteriorList,
         fog: bool,
     ) -> Rgb {
-        let mut ray = Ray::new(p, lray.dir);
-        let mut depth = lray.depth;
+        let seg = Segment {
+            ray: Ray::new(p, lray.dir),
+            depth: lray.depth,
+            colour,
+            interiors,
+            fog,
+        };
+        let mut blockers = std::mem::take(&mut self.blockers);
+        let range = (SHADOW_TOLERANCE, lray.depth - SHADOW_TOLERANCE);
+        let world = self.world;
+        let reach = world.blockers(
+            &seg.ray,
+            range,
+            &mut self.stats,
+            &mut self.scratch,
+            &mut blockers,
+        );
+        let c = match reach {
+            Reach::Stepwise => self.shadow_steps(seg),
+            _ => self.walk(&blockers, reach, seg),
+        };
+        self.blockers = blockers;
+        c
+    }
+
+    /// Follows the shadow ray across `blockers` (nearest first) as the search restarted
+    /// at each blocker would: a surface within the tolerance of the last one crossed is
+    /// skipped, and distances count from that one.
+    fn walk(&mut self, blockers: &[Blocker<'w>], reach: Reach, mut seg: Segment) -> Rgb {
+        let mut crossed = 0.0;
+        for b in blockers {
+            let mut hit = b.hit;
+            hit.t -= crossed;
+            if hit.t < SHADOW_TOLERANCE {
+                continue;
+            }
+            self.stats.count_ray(RayKind::Shadow);
+            crossed = b.hit.t;
+            if let Some(c) = self.cross(&hit, &mut seg) {
+                return c;
+            }
+        }
+        if reach == Reach::ToOpaque {
+            // The opaque surface lay within the tolerance of the blocker before it, so
+            // what is beyond it was not collected.
+            return self.shadow_steps(seg);
+        }
+        self.stats.count_ray(RayKind::Shadow);
+        self.last_segment(seg)
+    }
+
+    /// The shadow ray searched blocker by blocker, each search starting at the last one.
+    fn shadow_steps(&mut self, mut seg: Segment) -> Rgb {
         loop {
             self.stats.count_ray(RayKind::Shadow);
             let world = self.world;
-            let limit = depth - SHADOW_TOLERANCE;
             let Some(hit) = world.closest(
-                &ray,
+                &seg.ray,
                 SHADOW_TOLERANCE,
-                limit,
+                seg.depth - SHADOW_TOLERANCE,
                 Visibility::Shadow,
                 &mut self.stats,
                 &mut self.scratch,
             ) else {
-                if fog && depth > SHADOW_TOLERANCE {
-                    colour = self.fog_segment(&ray, depth, colour, &interiors);
-                }
-                return colour;
+                return self.last_segment(seg);
             };
-            if fog {
-                colour = self.fog_segment(&ray, hit.t, colour, &interiors);
+            if let Some(c) = self.cross(&hit, &mut seg) {
+                return c;
             }
-            colour = self.blocker_filter(&hit, &ray, colour, &mut interiors);
-            if colour.is_zero() && world.materials[hit.material as usize].opaque {
-                return Rgb::BLACK;
-            }
-            if colour.is_zero() {
-                return colour;
-            }
-            depth -= hit.t;
-            ray = Ray {
-                origin: hit.point,
-                ..ray
-            };
         }
+    }
+
+    /// Crosses the blocker at `hit` (distance from the segment's start): the fog up to it
+    /// and its filter. The light that arrives if it stops the ray, else `None` with the
+    /// segment now starting at the blocker.
+    fn cross(&self, hit: &Hit<'w>, seg: &mut Segment) -> Option<Rgb> {
+        if seg.fog {
+            seg.colour = self.fog_segment(&seg.ray, hit.t, seg.colour, &seg.interiors);
+        }
+        seg.colour = self.blocker_filter(hit, &seg.ray, seg.colour, &mut seg.interiors);
+        if seg.colour.is_zero() {
+            let opaque = self.world.materials[hit.material as usize].opaque;
+            return Some(if opaque { Rgb::BLACK } else { seg.colour });
+        }
+        seg.depth -= hit.t;
+        seg.ray.origin = hit.point;
+        None
+    }
+
+    /// The light after the last segment, from the last blocker to the light.
+    fn last_segment(&self, seg: Segment) -> Rgb {
+        if seg.fog && seg.depth > SHADOW_TOLERANCE {
+            return self.fog_segment(&seg.ray, seg.depth, seg.colour, &seg.interiors);
+        }
+        seg.colour
     }
 
     /// `colour` after `depth` units of shadow ray through the fogs, if the ray is in
@@ -225,6 +286,16 @@ impl<'w> Tracer<'w> {
         }
         (s[0] + s[1] + s[2] + s[3]) * 0.25
     }
+}
+
+/// The part of a shadow ray still to follow: from its start (the last blocker crossed)
+/// `depth` units to the light, carrying the light's colour so far.
+struct Segment {
+    ray: Ray,
+    depth: f64,
+    colour: Rgb,
+    interiors: InteriorList,
+    fog: bool,
 }
 
 /// One area-light shadow evaluation in progress.

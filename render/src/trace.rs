@@ -10,7 +10,7 @@ use crate::lighting::Light;
 use crate::math::{Ray, Vec3};
 use crate::shapes::Hit;
 use crate::stats::{RayKind, Stats};
-use crate::world::{Visibility, World};
+use crate::world::{Blocker, Visibility, World};
 use lang::ast::Finish;
 
 /// Every ray ignores hits closer than this (POV-Ray's `MIN_ISECT_DEPTH`).
@@ -56,6 +56,8 @@ pub struct Tracer<'w> {
     pub(crate) scratch: Vec<Hit<'w>>,
     /// Area-light sample cache (§9.6), reused between shading points.
     pub(crate) area_cache: Vec<Option<Rgb>>,
+    /// The surfaces along the shadow ray being followed, reused between shadow rays.
+    pub(crate) blockers: Vec<Blocker<'w>>,
     /// The reflections each shading pass in progress still has to trace, innermost last:
     /// a stack rather than a per-pass array, so shading neither clears nor copies one.
     pub(crate) reflections: Vec<crate::shading::LayerReflection>,
@@ -70,6 +72,7 @@ impl<'w> Tracer<'w> {
             stats: Stats::default(),
             scratch: Vec::new(),
             area_cache: Vec::new(),
+            blockers: Vec::new(),
             reflections: Vec::new(),
             recorder: None,
         }

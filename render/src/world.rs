@@ -30,6 +30,9 @@ use lang::source::Span;
 use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
 
+mod blockers;
+pub use blockers::{Blocker, Reach};
+
 /// A top-level object with the visibility flags that select which rays see it.
 #[derive(Clone, Debug)]
 pub struct TopObject {
@@ -40,6 +43,8 @@ pub struct TopObject {
     pub bound: Vec<Node>,
     /// The box the BVH uses: the object's, narrowed to its bounding objects'.
     pub bounds: Aabb,
+    /// Whether [`World::blockers`] can find its hits in one search.
+    origin_independent: bool,
 }
 
 impl TopObject {
@@ -48,6 +53,7 @@ impl TopObject {
             .iter()
             .fold(node.bounds(), |b, n| b.intersection(&n.bounds()));
         TopObject {
+            origin_independent: bound.is_empty() && blockers::node_origin_independent(&node),
             node,
             flags,
             bound,

@@ -1,0 +1,163 @@
+//! The shadow query: every surface a shadow ray crosses on its way to the light, found
+//! in one traversal of the scene instead of one nearest-hit search per blocker.
+//!
+//! POV-Ray restarts its search from each transparent blocker. One search from the start
+//! of the ray finds the same surfaces as long as each object's hits do not depend on
+//! where the ray starts; objects for which that is not known (shapes that stop at their
+//! first hit or march from the origin, `bounded_by`, big meshes whose hit buffer may
+//! overflow) make the caller fall back to the restarted search.
+
+use super::{Visibility, World};
+use crate::accel::BoxTests;
+use crate::math::Ray;
+use crate::shapes::{Geometry, Hit, Node};
+use crate::stats::Stats;
+
+/// One surface along a shadow ray, with its object's scene index and its place among
+/// that object's hits, which order coincident surfaces as the nearest-hit search does.
+#[derive(Clone, Copy, Debug)]
+pub struct Blocker<'w> {
+    pub hit: Hit<'w>,
+    object: u32,
+    seq: u32,
+}
+
+/// How far [`World::blockers`] found the surfaces.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Reach {
+    /// Every surface up to the end of the segment.
+    All,
+    /// Every surface up to and including the nearest opaque one; none beyond it.
+    ToOpaque,
+    /// An object on the way needs the restarted search; nothing was collected.
+    Stepwise,
+}
+
+/// Whether one search from anywhere before a blocker finds the hits of `node` beyond it
+/// just as a search restarted at the blocker would: shapes with closed-form hits, all of
+/// them reported whatever the ray's origin.
+pub(super) fn node_origin_independent(node: &Node) -> bool {
+    match node {
+        Node::Leaf(l) => {
+            let analytic = matches!(
+                l.geom,
+                Geometry::Sphere(_)
+                    | Geometry::Plane(_)
+                    | Geometry::Box(_)
+                    | Geometry::Cylinder(_)
+                    | Geometry::Cone(_)
+                    | Geometry::Disc(_)
+                    | Geometry::Triangle(_)
+                    | Geometry::SmoothTriangle(_)
+                    | Geometry::Quadric(_)
+            );
+            analytic && l.clip.iter().all(node_origin_independent)
+        }
+        Node::Csg(c) => {
+            c.children.iter().all(node_origin_independent)
+                && c.clip.iter().all(node_origin_independent)
+        }
+    }
+}
+
+/// The surfaces collected so far and the nearest opaque one.
+struct Collect<'w, 'o> {
+    out: &'o mut Vec<Blocker<'w>>,
+    min_t: f64,
+    max_t: f64,
+    opaque: f64,
+    stepwise: bool,
+}
+
+impl<'w> Collect<'w, '_> {
+    /// The distance limit for box tests, widened by a few ulps as `Nearest::limit` is
+    /// so that a surface level with the nearest opaque one is still found.
+    fn limit(&self) -> f64 {
+        if self.stepwise {
+            return f64::NEG_INFINITY;
+        }
+        self.max_t.min(self.opaque + self.opaque.abs() * 1e-12)
+    }
+
+    fn offer(&mut self, world: &World, object: u32, hits: &[Hit<'w>]) {
+        for (seq, h) in hits.iter().enumerate() {
+            if h.t < self.min_t || h.t >= self.max_t || h.t > self.opaque {
+                continue;
+            }
+            if world.materials[h.material as usize].opaque {
+                self.opaque = h.t;
+            }
+            self.out.push(Blocker {
+                hit: *h,
+                object,
+                seq: seq as u32,
+            });
+        }
+    }
+}
+
+impl World {
+    /// The surfaces of shadow-casting objects along `ray` with distance in
+    /// `[min_t, max_t)`, nearest first (at equal distance the object declared first, then
+    /// the object's own order), up to the nearest opaque one. `scratch` is reused.
+    pub fn blockers<'w>(
+        &'w self,
+        ray: &Ray,
+        (min_t, max_t): (f64, f64),
+        stats: &mut Stats,
+        scratch: &mut Vec<Hit<'w>>,
+        out: &mut Vec<Blocker<'w>>,
+    ) -> Reach {
+        out.clear();
+        let mut c = Collect {
+            out,
+            min_t,
+            max_t,
+            opaque: f64::INFINITY,
+            stepwise: false,
+        };
+        let mut test = |index: u32, c: &mut Collect<'w, '_>| -> f64 {
+            let obj = &self.objects[index as usize];
+            if !Visibility::Shadow.sees(&obj.flags) {
+                return c.limit();
+            }
+            if !obj.origin_independent {
+                c.stepwise = true;
+                return c.limit();
+            }
+            scratch.clear();
+            obj.node.hits_in_bounds(ray, stats, scratch);
+            c.offer(self, index, scratch);
+            c.limit()
+        };
+        for &i in &self.unbounded {
+            test(i, &mut c);
+        }
+        let mut boxes = BoxTests::default();
+        let mut visited = 0u64;
+        let limit = c.limit();
+        if limit >= min_t {
+            self.accel.traverse(ray, limit, &mut boxes, |item, _| {
+                visited += 1;
+                test(self.bvh_items[item as usize], &mut c)
+            });
+        }
+        stats.count_boxes(boxes, self.bvh_items.len() as u64, visited);
+        if c.stepwise {
+            c.out.clear();
+            return Reach::Stepwise;
+        }
+        let opaque = c.opaque;
+        out.retain(|b| b.hit.t <= opaque);
+        out.sort_unstable_by(|a, b| {
+            (a.hit.t.total_cmp(&b.hit.t))
+                .then(a.object.cmp(&b.object))
+                .then(a.seq.cmp(&b.seq))
+        });
+        if opaque.is_finite() {
+            Reach::ToOpaque
+        } else {
+            Reach::All
+        }
+    }
+}
