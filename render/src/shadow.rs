@@ -49,7 +49,7 @@ impl<'w> Tracer<'w> {
         interiors: InteriorList,
         fog: bool,
     ) -> Rgb {
-        let seg = Segment {
+        let mut seg = Segment {
             ray: Ray::new(p, lray.dir),
             depth: lray.depth,
             colour,
@@ -67,8 +67,8 @@ impl<'w> Tracer<'w> {
             &mut blockers,
         );
         let c = match reach {
-            Reach::Stepwise => self.shadow_steps(seg),
-            _ => self.walk(&blockers, reach, seg),
+            Reach::Stepwise => self.shadow_steps(&mut seg),
+            _ => self.walk(&blockers, reach, &mut seg),
         };
         self.blockers = blockers;
         c
@@ -77,7 +77,7 @@ impl<'w> Tracer<'w> {
     /// Follows the shadow ray across `blockers` (nearest first) as the search restarted
     /// at each blocker would: a surface within the tolerance of the last one crossed is
     /// skipped, and distances count from that one.
-    fn walk(&mut self, blockers: &[Blocker<'w>], reach: Reach, mut seg: Segment) -> Rgb {
+    fn walk(&mut self, blockers: &[Blocker<'w>], reach: Reach, seg: &mut Segment) -> Rgb {
         let mut crossed = 0.0;
         for b in blockers {
             let mut hit = b.hit;
@@ -87,7 +87,7 @@ impl<'w> Tracer<'w> {
             }
             self.stats.count_ray(RayKind::Shadow);
             crossed = b.hit.t;
-            if let Some(c) = self.cross(&hit, &mut seg) {
+            if let Some(c) = self.cross(&hit, seg) {
                 return c;
             }
         }
@@ -101,7 +101,7 @@ impl<'w> Tracer<'w> {
     }
 
     /// The shadow ray searched blocker by blocker, each search starting at the last one.
-    fn shadow_steps(&mut self, mut seg: Segment) -> Rgb {
+    fn shadow_steps(&mut self, seg: &mut Segment) -> Rgb {
         loop {
             self.stats.count_ray(RayKind::Shadow);
             let world = self.world;
@@ -115,7 +115,7 @@ impl<'w> Tracer<'w> {
             ) else {
                 return self.last_segment(seg);
             };
-            if let Some(c) = self.cross(&hit, &mut seg) {
+            if let Some(c) = self.cross(&hit, seg) {
                 return c;
             }
         }
@@ -139,7 +139,7 @@ impl<'w> Tracer<'w> {
     }
 
     /// The light after the last segment, from the last blocker to the light.
-    fn last_segment(&self, seg: Segment) -> Rgb {
+    fn last_segment(&self, seg: &Segment) -> Rgb {
         if seg.fog && seg.depth > SHADOW_TOLERANCE {
             return self.fog_segment(&seg.ray, seg.depth, seg.colour, &seg.interiors);
         }

@@ -9,7 +9,7 @@
 
 use super::{Visibility, World};
 use crate::accel::BoxTests;
-use crate::math::Ray;
+use crate::math::{Ray, Vec3};
 use crate::shapes::{Geometry, Hit, Node};
 use crate::stats::Stats;
 
@@ -58,6 +58,24 @@ pub(super) fn node_origin_independent(node: &Node) -> bool {
                 && c.clip.iter().all(node_origin_independent)
         }
     }
+}
+
+/// Whether `node` is a plane that the segment from `a` to `b` keeps clearly to one side
+/// of, so that the plane's own test could find no hit between them: its rounding is far
+/// below the margin. Planes are unbounded, so no box test spares shadow rays from them.
+fn plane_misses(node: &Node, a: Vec3, b: Vec3) -> bool {
+    let Node::Leaf(l) = node else { return false };
+    let Geometry::Plane(p) = &l.geom else {
+        return false;
+    };
+    let (a, b) = match &l.transform {
+        Some(t) => (t.inv_point(a), t.inv_point(b)),
+        None => (a, b),
+    };
+    let (sa, sb) = (p.normal.dot(a) - p.distance, p.normal.dot(b) - p.distance);
+    let size = a.abs().max_component().max(b.abs().max_component());
+    let margin = 1e-9 * (1.0 + p.distance.abs() + size);
+    (sa > margin && sb > margin) || (sa < -margin && sb < -margin)
 }
 
 /// The surfaces collected so far and the nearest opaque one.
@@ -130,8 +148,11 @@ impl World {
             c.offer(self, index, scratch);
             c.limit()
         };
+        let (a, b) = (ray.at(min_t), ray.at(max_t));
         for &i in &self.unbounded {
-            test(i, &mut c);
+            if !plane_misses(&self.objects[i as usize].node, a, b) {
+                test(i, &mut c);
+            }
         }
         let mut boxes = BoxTests::default();
         let mut visited = 0u64;
