@@ -360,7 +360,16 @@ impl World {
         let mut test = |index: u32, best: &mut Nearest<'w>| -> f64 {
             let obj = &self.objects[index as usize];
             if vis.sees(&obj.flags) && obj.admits(ray, stats, scratch) {
-                if let Some(h) = obj.node.nearest(ray, min_t, best.limit(), stats, scratch) {
+                let limit = best.limit();
+                let direct = match &obj.node {
+                    Node::Leaf(l) => l.nearest_direct(ray, min_t, limit, stats),
+                    Node::Csg(_) => None,
+                };
+                let found = match direct {
+                    Some(found) => found,
+                    None => obj.node.nearest(ray, min_t, limit, stats, scratch),
+                };
+                if let Some(h) = found {
                     best.offer(index, std::slice::from_ref(&h));
                 }
             }

@@ -211,6 +211,48 @@ impl Leaf {
         Some(found.map(|(t, n, material)| self.world_hit(ray, t / scale, n, material)))
     }
 
+    /// [`Node::nearest`] for an unclipped leaf other than a mesh, without collecting its
+    /// hits: the first of the nearest ones in `[min_t, max_t)`, for a caller that has
+    /// found that the ray meets `self.bounds`. `None` for the leaves it does not handle.
+    pub fn nearest_direct<'w>(
+        &'w self,
+        ray: &Ray,
+        min_t: f64,
+        max_t: f64,
+        stats: &mut Stats,
+    ) -> Option<Option<Hit<'w>>> {
+        if !self.clip.is_empty() || matches!(self.geom, Geometry::Mesh(_)) {
+            return None;
+        }
+        if self.surface != self.bounds && !self.surface.hit(ray, f64::INFINITY) {
+            return Some(None);
+        }
+        Some(with_local_hits(|local| {
+            // As `collect`: distances come back in object units.
+            let scale = match &self.transform {
+                Some(t) => {
+                    let (oray, len) = ray.to_object(t);
+                    local.per_world = len;
+                    self.geom.intersect(&oray, local);
+                    len
+                }
+                None => {
+                    self.geom.intersect(ray, local);
+                    1.0
+                }
+            };
+            stats.count_test(self.geom.kind(), local.len > 0);
+            let mut best: Option<(usize, f64)> = None;
+            for i in 0..local.len {
+                let t = local.t[i] / scale;
+                if t >= min_t && t < best.map_or(max_t, |b| b.1) {
+                    best = Some((i, t));
+                }
+            }
+            best.map(|(i, t)| self.world_hit(ray, t, local.n[i], local.material[i]))
+        }))
+    }
+
     pub fn inside(&self, p: Vec3) -> bool {
         let q = match &self.transform {
             Some(t) => t.inv_point(p),

@@ -73,8 +73,8 @@ fn plane_misses(node: &Node, a: Vec3, b: Vec3) -> bool {
         None => (a, b),
     };
     let (sa, sb) = (p.normal.dot(a) - p.distance, p.normal.dot(b) - p.distance);
-    let size = a.abs().max_component().max(b.abs().max_component());
-    let margin = 1e-9 * (1.0 + p.distance.abs() + size);
+    let size = a.abs() + b.abs();
+    let margin = 1e-9 * (1.0 + p.distance.abs() + size.x + size.y + size.z);
     (sa > margin && sb > margin) || (sa < -margin && sb < -margin)
 }
 
