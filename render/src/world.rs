@@ -61,6 +61,18 @@ impl TopObject {
         }
     }
 
+    /// False for an untransformed plane that the ray runs along or away from: unbounded,
+    /// it has no box to spare the full test.
+    fn may_hit(&self, ray: &Ray) -> bool {
+        match &self.node {
+            Node::Leaf(l) if l.transform.is_none() => match &l.geom {
+                Geometry::Plane(p) => p.may_hit(ray),
+                _ => true,
+            },
+            _ => true,
+        }
+    }
+
     /// Ray_In_Bound.
     fn admits<'w>(&'w self, ray: &Ray, stats: &mut Stats, scratch: &mut Vec<Hit<'w>>) -> bool {
         self.bound.iter().all(|b| {
@@ -376,7 +388,9 @@ impl World {
             best.limit()
         };
         for &i in &self.unbounded {
-            test(i, &mut best);
+            if self.objects[i as usize].may_hit(ray) {
+                test(i, &mut best);
+            }
         }
         let mut boxes = BoxTests::default();
         let mut visited = 0u64;

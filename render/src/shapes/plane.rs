@@ -22,6 +22,14 @@ impl Plane {
             out.push(t, self.normal);
         }
     }
+    /// False when [`Plane::intersect`] finds no hit because the ray runs along or away
+    /// from the plane (the same arithmetic, so the answer agrees with it exactly).
+    #[inline]
+    pub fn may_hit(&self, ray: &Ray) -> bool {
+        let nd = self.normal.dot(ray.dir);
+        let towards = self.distance - self.normal.dot(ray.origin);
+        nd.abs() >= 1e-10 && ((towards > 0.0 && nd > 0.0) || (towards < 0.0 && nd < 0.0))
+    }
     pub fn inside(&self, p: Vec3) -> bool {
         self.normal.dot(p) - self.distance < 1e-10
     }
