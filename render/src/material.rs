@@ -150,6 +150,16 @@ impl Material {
         out
     }
 
+    /// The layers seen from the front or the `back` when they are the same everywhere
+    /// (no pattern chooses between textures): [`Material::pieces`] is then one piece of
+    /// weight 1 with these layers.
+    pub fn plain_layers(&self, back: bool) -> Option<&[Layer]> {
+        match self.node(back) {
+            Node::Plain(layers) => Some(layers),
+            _ => None,
+        }
+    }
+
     /// Adds this material's pieces at `p`, scaled by `weight`, to `out` (for objects that
     /// blend several materials).
     pub fn add_pieces<'a>(&'a self, p: Vec3, back: bool, weight: f64, out: &mut Pieces<'a>) {

@@ -177,6 +177,14 @@ impl Pigment {
         inner
     }
 
+    /// The colour of a pigment that is the same everywhere.
+    pub fn solid(&self) -> Option<Colour> {
+        match &self.kind {
+            Kind::Solid(c) | Kind::Fallback(c) => Some(*c),
+            _ => None,
+        }
+    }
+
     /// The colour at world point `p`.
     pub fn eval(&self, p: Vec3) -> Colour {
         let p = if self.at_uv {

@@ -6,12 +6,14 @@
 use crate::colour::Rgb;
 use crate::interior::{self, InteriorList};
 use crate::lighting::{AreaGrid, Light, LightRay};
+use crate::material::Material;
 use crate::math::{Ray, Vec3};
-use crate::shapes::Hit;
+use crate::shapes::{Geometry, Hit};
 use crate::stats::RayKind;
 use crate::surface_patterns::{HitGuard, SurfaceHit};
 use crate::trace::{RayState, TraceColour, Tracer};
 use crate::world::{Blocker, Reach, Visibility};
+use lang::ast::{Colour, Interior};
 
 /// Shadow rays ignore blockers this close to the surface or to the light.
 const SHADOW_TOLERANCE: f64 = 1e-3;
@@ -170,39 +172,18 @@ impl<'w> Tracer<'w> {
         interiors: &mut InteriorList,
     ) -> Rgb {
         let world = self.world;
-        let leaf = hit.leaf;
         let material = &world.materials[hit.material as usize];
-        let id = leaf.interior;
+        let id = hit.leaf.interior;
         let filtered = if material.opaque {
             Rgb::BLACK
         } else {
-            let (n, back) = hit.facing_normal(ray.dir);
-            let _surface = HitGuard::enter(SurfaceHit {
-                point: hit.point,
-                normal: n,
-                ray_dir: ray.dir,
-            });
             let int = &world.interiors[id as usize];
-            // A blended patterned texture lets through the weighted mean of what each of
-            // its textures lets through.
-            let mut tmp = Rgb::BLACK;
-            for piece in world.pieces(hit, back).as_slice() {
-                let mut through = Rgb::WHITE;
-                for layer in piece.layers {
-                    let c = layer.pigment.eval(piece.point);
-                    through *= Rgb::of(&c) * c.f + Rgb::splat(c.t);
-                    if int.caustics != 0.0 {
-                        // Fake caustics follow the layer's perturbed normal (of the side
-                        // facing back along the shadow ray), as POV-Ray's do.
-                        let ln = layer
-                            .normal
-                            .as_ref()
-                            .map_or(n, |nf| nf.perturb(n, piece.point));
-                        through = through * (1.0 + ln.dot(ray.dir).abs().powf(int.caustics * 45.0));
-                    }
-                }
-                tmp += through * piece.weight;
-            }
+            let mut tmp = match world.shadow_filters[hit.material as usize] {
+                // Without fake caustics or a blob's blend of textures, a texture that is
+                // the same everywhere lets the same through everywhere.
+                Some(f) if int.caustics == 0.0 && !matches!(hit.leaf.geom, Geometry::Blob(_)) => f,
+                _ => self.texture_filter(hit, ray, int),
+            };
             if interiors.contains(id) {
                 tmp *= interior::fade(int, hit.t, true);
             }
@@ -212,6 +193,36 @@ impl<'w> Tracer<'w> {
             interiors.push(id);
         }
         filtered
+    }
+
+    /// What the texture at the blocker `hit` lets through.
+    fn texture_filter(&self, hit: &Hit<'w>, ray: &Ray, int: &Interior) -> Rgb {
+        let (n, back) = hit.facing_normal(ray.dir);
+        let _surface = HitGuard::enter(SurfaceHit {
+            point: hit.point,
+            normal: n,
+            ray_dir: ray.dir,
+        });
+        // A blended patterned texture lets through the weighted mean of what each of
+        // its textures lets through.
+        let mut tmp = Rgb::BLACK;
+        for piece in self.world.pieces(hit, back).as_slice() {
+            let mut through = Rgb::WHITE;
+            for layer in piece.layers {
+                through = layer_filter(through, &layer.pigment.eval(piece.point));
+                if int.caustics != 0.0 {
+                    // Fake caustics follow the layer's perturbed normal (of the side
+                    // facing back along the shadow ray), as POV-Ray's do.
+                    let ln = layer
+                        .normal
+                        .as_ref()
+                        .map_or(n, |nf| nf.perturb(n, piece.point));
+                    through = through * (1.0 + ln.dot(ray.dir).abs().powf(int.caustics * 45.0));
+                }
+            }
+            tmp += through * piece.weight;
+        }
+        tmp
     }
 
     /// TraceAreaLightShadowRay: hierarchical average over the unjittered grid.
@@ -286,6 +297,32 @@ impl<'w> Tracer<'w> {
         }
         (s[0] + s[1] + s[2] + s[3]) * 0.25
     }
+}
+
+/// `through` after one more texture layer of colour `c`: Π(C·f + t).
+fn layer_filter(through: Rgb, c: &Colour) -> Rgb {
+    through * (Rgb::of(c) * c.f + Rgb::splat(c.t))
+}
+
+/// What `material` lets through to shadow rays when that is the same everywhere on it
+/// and on both sides, worked out as [`Tracer::texture_filter`] would (one piece of
+/// weight 1): the world keeps it per material.
+pub(crate) fn constant_filter(material: &Material) -> Option<Rgb> {
+    if material.uses_uv {
+        // Resolving its texture declares the hit's uv, which the general path keeps.
+        return None;
+    }
+    let filter = |back: bool| -> Option<Rgb> {
+        let mut through = Rgb::WHITE;
+        for layer in material.plain_layers(back)? {
+            through = layer_filter(through, &layer.pigment.solid()?);
+        }
+        let mut tmp = Rgb::BLACK;
+        tmp += through * 1.0;
+        Some(tmp)
+    };
+    let front = filter(false)?;
+    (filter(true)? == front).then_some(front)
 }
 
 /// The part of a shadow ray still to follow: from its start (the last blocker crossed)

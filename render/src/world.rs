@@ -106,6 +106,8 @@ pub struct World {
     unbounded: Vec<u32>,
     bvh_items: Vec<u32>,
     pub materials: Vec<Material>,
+    /// What each material lets through to shadow rays, when that is the same everywhere.
+    pub shadow_filters: Vec<Option<Rgb>>,
     pub interiors: Vec<Interior>,
     pub lights: Vec<Light>,
     /// The lights of light groups; they light only the leaves whose set names them.
@@ -273,6 +275,11 @@ impl World {
             bvh_items: bounded,
             unbounded,
             objects,
+            shadow_filters: b
+                .materials
+                .iter()
+                .map(crate::shadow::constant_filter)
+                .collect(),
             materials: b.materials,
             interiors: b.interiors,
             lights,
