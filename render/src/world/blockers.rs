@@ -182,3 +182,67 @@ impl World {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn world(text: &str) -> World {
+        let out = lang::parse_str("b.pov", text, &lang::ParseOptions::default());
+        World::build(&out.scene.expect("scene parses"), 8, 8).0
+    }
+
+    fn along_z<'w>(w: &'w World, max_t: f64, out: &mut Vec<Blocker<'w>>) -> Reach {
+        let ray = Ray::new(Vec3::new(0.0, 0.0, -10.0), Vec3::Z);
+        let (mut stats, mut scratch) = (Stats::default(), Vec::new());
+        w.blockers(&ray, (1e-3, max_t), &mut stats, &mut scratch, out)
+    }
+
+    const GLASS: &str = "pigment { rgbf <1, 1, 1, 0.9> }";
+
+    #[test]
+    fn surfaces_come_nearest_first_up_to_the_first_opaque_one() {
+        let w = world(&format!(
+            "sphere {{ <0, 0, 4>, 1 {GLASS} }} sphere {{ 0, 1 {GLASS} }}
+             box {{ <-1, -1, 7>, <1, 1, 8> pigment {{ rgb 1 }} }} sphere {{ <0, 0, 9>, 0.5 }}"
+        ));
+        let mut out = Vec::new();
+        assert_eq!(along_z(&w, 100.0, &mut out), Reach::ToOpaque);
+        let ts: Vec<f64> = out.iter().map(|b| b.hit.t).collect();
+        let want = [9.0, 11.0, 13.0, 15.0, 17.0];
+        assert_eq!(ts.len(), want.len(), "{ts:?}");
+        assert!(
+            ts.iter().zip(want).all(|(t, w)| (t - w).abs() < 1e-9),
+            "{ts:?}"
+        );
+        assert_eq!(along_z(&w, 12.0, &mut out), Reach::All);
+        assert_eq!(out.len(), 2);
+    }
+
+    #[test]
+    fn coincident_surfaces_keep_scene_order_and_no_shadow_objects_are_left_out() {
+        let w = world(&format!(
+            "sphere {{ 0, 1 {GLASS} }} sphere {{ 0, 1 {GLASS} }} sphere {{ <0, 0, 3>, 1 no_shadow }}"
+        ));
+        let mut out = Vec::new();
+        assert_eq!(along_z(&w, 100.0, &mut out), Reach::All);
+        assert_eq!(out.len(), 4);
+        assert_eq!((out[0].object, out[1].object), (0, 1));
+    }
+
+    #[test]
+    fn shapes_found_from_the_origin_only_ask_for_the_stepwise_search() {
+        let w = world("torus { 1, 0.2 rotate 90*x pigment { rgbf 1 } }");
+        let mut out = Vec::new();
+        assert_eq!(along_z(&w, 100.0, &mut out), Reach::Stepwise);
+        assert!(out.is_empty());
+    }
+
+    #[test]
+    fn planes_beside_the_segment_are_skipped_and_crossed_ones_are_not() {
+        let w = world("plane { y, -1 } plane { z, 0 }");
+        let (a, b) = (Vec3::new(0.0, 0.0, -10.0), Vec3::new(0.0, 0.0, 10.0));
+        assert!(plane_misses(&w.objects[0].node, a, b));
+        assert!(!plane_misses(&w.objects[1].node, a, b));
+    }
+}
