@@ -30,6 +30,9 @@ use lang::source::Span;
 use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
 
+mod blockers;
+pub use blockers::{Blocker, Reach};
+
 /// A top-level object with the visibility flags that select which rays see it.
 #[derive(Clone, Debug)]
 pub struct TopObject {
@@ -40,6 +43,8 @@ pub struct TopObject {
     pub bound: Vec<Node>,
     /// The box the BVH uses: the object's, narrowed to its bounding objects'.
     pub bounds: Aabb,
+    /// Whether [`World::blockers`] can find its hits in one search.
+    origin_independent: bool,
 }
 
 impl TopObject {
@@ -48,10 +53,23 @@ impl TopObject {
             .iter()
             .fold(node.bounds(), |b, n| b.intersection(&n.bounds()));
         TopObject {
+            origin_independent: bound.is_empty() && blockers::node_origin_independent(&node),
             node,
             flags,
             bound,
             bounds,
+        }
+    }
+
+    /// False for an untransformed plane that the ray runs along or away from: unbounded,
+    /// it has no box to spare the full test.
+    fn may_hit(&self, ray: &Ray) -> bool {
+        match &self.node {
+            Node::Leaf(l) if l.transform.is_none() => match &l.geom {
+                Geometry::Plane(p) => p.may_hit(ray),
+                _ => true,
+            },
+            _ => true,
         }
     }
 
@@ -88,6 +106,8 @@ pub struct World {
     unbounded: Vec<u32>,
     bvh_items: Vec<u32>,
     pub materials: Vec<Material>,
+    /// What each material lets through to shadow rays, when that is the same everywhere.
+    pub shadow_filters: Vec<Option<Rgb>>,
     pub interiors: Vec<Interior>,
     pub lights: Vec<Light>,
     /// The lights of light groups; they light only the leaves whose set names them.
@@ -255,6 +275,11 @@ impl World {
             bvh_items: bounded,
             unbounded,
             objects,
+            shadow_filters: b
+                .materials
+                .iter()
+                .map(crate::shadow::constant_filter)
+                .collect(),
             materials: b.materials,
             interiors: b.interiors,
             lights,
@@ -354,14 +379,25 @@ impl World {
         let mut test = |index: u32, best: &mut Nearest<'w>| -> f64 {
             let obj = &self.objects[index as usize];
             if vis.sees(&obj.flags) && obj.admits(ray, stats, scratch) {
-                if let Some(h) = obj.node.nearest(ray, min_t, best.limit(), stats, scratch) {
+                let limit = best.limit();
+                let direct = match &obj.node {
+                    Node::Leaf(l) => l.nearest_direct(ray, min_t, limit, stats),
+                    Node::Csg(_) => None,
+                };
+                let found = match direct {
+                    Some(found) => found,
+                    None => obj.node.nearest(ray, min_t, limit, stats, scratch),
+                };
+                if let Some(h) = found {
                     best.offer(index, std::slice::from_ref(&h));
                 }
             }
             best.limit()
         };
         for &i in &self.unbounded {
-            test(i, &mut best);
+            if self.objects[i as usize].may_hit(ray) {
+                test(i, &mut best);
+            }
         }
         let mut boxes = BoxTests::default();
         let mut visited = 0u64;
