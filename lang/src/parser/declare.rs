@@ -87,7 +87,13 @@ impl Parser {
         } else {
             None
         };
-        if subs.is_none() && matches!(self.symbols.get(&name), Some(Value::Function(_))) {
+        // The class (cached, and wanted again when the value reads the name) settles the
+        // common case without a lookup of its own.
+        let maybe_function = matches!(self.symbols.classify(&name), Class::Other);
+        if subs.is_none()
+            && maybe_function
+            && matches!(self.symbols.get(&name), Some(Value::Function(_)))
+        {
             let msg = "Redeclaring functions is not allowed - #undef the function first!";
             return Err(self.error(msg, t.span));
         }

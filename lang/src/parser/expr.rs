@@ -96,6 +96,27 @@ fn compare(op: &str, d: f64) -> bool {
     }
 }
 
+/// Binary operator precedence, loosest first.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Level {
+    Logical,
+    Compare,
+    Additive,
+    Multiplicative,
+}
+
+impl Level {
+    /// The level of the right operand of an operator at this level (`None`: a unary).
+    fn tighter(self) -> Option<Level> {
+        match self {
+            Level::Logical => Some(Level::Compare),
+            Level::Compare => Some(Level::Additive),
+            Level::Additive => Some(Level::Multiplicative),
+            Level::Multiplicative => None,
+        }
+    }
+}
+
 pub(crate) fn truthy(v: f64) -> bool {
     v.abs() > EPSILON
 }
@@ -122,7 +143,7 @@ impl Parser {
     /// Levels 1–8: `c ? a : b`, `& |`, comparisons, arithmetic.
     pub(crate) fn parse_full_numeric(&mut self) -> PResult<Num> {
         self.nest(|p| {
-            let c = p.parse_logical()?;
+            let c = p.parse_binary(Level::Logical)?;
             if !p.eat_punct("?")? {
                 return Ok(c);
             }
@@ -133,30 +154,75 @@ impl Parser {
         })
     }
 
-    fn parse_logical(&mut self) -> PResult<Num> {
-        let mut l = self.parse_compare()?;
-        while let Some(op @ ("&" | "|")) = self.peek_punct()? {
-            self.next()?;
-            let r = self.parse_compare()?;
-            let (a, b) = (truthy(l.c[0]), truthy(r.c[0]));
-            l = Num::truth(if op == "&" { a && b } else { a || b });
-        }
-        Ok(l)
+    /// Levels 4–8: what an ordinary float or vector slot accepts.
+    pub(crate) fn parse_numeric(&mut self) -> PResult<Num> {
+        self.parse_binary(Level::Additive)
     }
 
-    /// Comparisons, left-associative as in POV-Ray (`0 < M < 360` is `(0 < M) < 360`);
-    /// strings compare too (`S != ""`).
-    fn parse_compare(&mut self) -> PResult<Num> {
-        if self.peek_is_string()? {
-            return self.parse_string_compare();
+    /// The binary operators binding at least as tightly as `min`, by precedence climbing:
+    /// one look at the next token per operator instead of one per grammar level. All
+    /// levels are left-associative, comparisons too (`0 < M < 360` is `(0 < M) < 360`).
+    fn parse_binary(&mut self, min: Level) -> PResult<Num> {
+        // A string comparison stands where a comparison may start (`S != ""`); only `&`
+        // and `|` may follow it. `ceiling` is the tightest operator still allowed here.
+        let (mut l, mut ceiling) = if min <= Level::Compare && self.peek_is_string()? {
+            (self.parse_string_compare()?, Level::Logical)
+        } else {
+            (self.parse_unary()?, Level::Multiplicative)
+        };
+        loop {
+            let Some((op, level)) = self.peek_operator()? else {
+                return Ok(l);
+            };
+            if level < min || level > ceiling {
+                return Ok(l);
+            }
+            let at = self.next()?.span;
+            let r = match level.tighter() {
+                Some(next) => self.parse_binary(next)?,
+                None => self.parse_unary()?,
+            };
+            l = self.apply(op, l, r, at);
+            // The right operand took every tighter operator it could; one it left (after
+            // a string comparison) ends this level too.
+            ceiling = level;
         }
-        let mut l = self.parse_numeric()?;
-        while let Some(op @ ("<" | "<=" | "=" | "!=" | ">=" | ">")) = self.peek_punct()? {
-            self.next()?;
-            let r = self.parse_numeric()?;
-            l = Num::truth(compare(op, l.c[0] - r.c[0]));
+    }
+
+    /// The binary operator that is the next token, with its level.
+    fn peek_operator(&mut self) -> PResult<Option<(&'static str, Level)>> {
+        let TokenKind::Punct(op) = self.peek()?.kind else {
+            return Ok(None);
+        };
+        let level = match op {
+            "*" | "/" => Level::Multiplicative,
+            "+" | "-" => Level::Additive,
+            "<" | "<=" | "=" | "!=" | ">=" | ">" => Level::Compare,
+            "&" | "|" => Level::Logical,
+            _ => return Ok(None),
+        };
+        Ok(Some((op, level)))
+    }
+
+    /// `l op r`; `at` is the operator's span (for the divide-by-zero warning).
+    fn apply(&mut self, op: &str, l: Num, r: Num, at: crate::source::Span) -> Num {
+        match op {
+            "*" => l.zip(r, |a, b| a * b),
+            "/" => {
+                let n = l.n.max(r.n);
+                if r.promote(n).c[..n].contains(&0.0) {
+                    self.warn("Divide by zero.", at);
+                }
+                // POV-Ray answers any division by exactly zero with +HUGE_VAL, whatever the
+                // sign of the dividend (`-1/0` and `0/0` print `inf`).
+                l.zip(r, |a, b| if b == 0.0 { f64::INFINITY } else { a / b })
+            }
+            "+" => l.zip(r, |a, b| a + b),
+            "-" => l.zip(r, |a, b| a - b),
+            "&" => Num::truth(truthy(l.c[0]) && truthy(r.c[0])),
+            "|" => Num::truth(truthy(l.c[0]) || truthy(r.c[0])),
+            _ => Num::truth(compare(op, l.c[0] - r.c[0])),
         }
-        Ok(l)
     }
 
     fn parse_string_compare(&mut self) -> PResult<Num> {
@@ -167,41 +233,6 @@ impl Parser {
         self.next()?;
         let b = self.parse_string()?;
         Ok(Num::truth(compare(op, a.cmp(&b) as i32 as f64)))
-    }
-
-    /// Levels 4–8: what an ordinary float or vector slot accepts.
-    pub(crate) fn parse_numeric(&mut self) -> PResult<Num> {
-        let mut l = self.parse_term()?;
-        while let Some(op @ ("+" | "-")) = self.peek_punct()? {
-            self.next()?;
-            let r = self.parse_term()?;
-            l = if op == "+" {
-                l.zip(r, |a, b| a + b)
-            } else {
-                l.zip(r, |a, b| a - b)
-            };
-        }
-        Ok(l)
-    }
-
-    fn parse_term(&mut self) -> PResult<Num> {
-        let mut l = self.parse_unary()?;
-        while let Some(op @ ("*" | "/")) = self.peek_punct()? {
-            let at = self.next()?.span;
-            let r = self.parse_unary()?;
-            if op == "*" {
-                l = l.zip(r, |a, b| a * b);
-            } else {
-                let n = l.n.max(r.n);
-                if r.promote(n).c[..n].contains(&0.0) {
-                    self.warn("Divide by zero.", at);
-                }
-                // POV-Ray answers any division by exactly zero with +HUGE_VAL, whatever the
-                // sign of the dividend (`-1/0` and `0/0` print `inf`).
-                l = l.zip(r, |a, b| if b == 0.0 { f64::INFINITY } else { a / b });
-            }
-        }
-        Ok(l)
     }
 
     fn parse_unary(&mut self) -> PResult<Num> {

@@ -39,22 +39,31 @@ pub enum Entry {
 
 /// What an identifier names, as far as the interpreter's hot paths need to know: whether
 /// to expand a macro, and a number's value. Everything else takes the general lookup.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub enum Class {
+    #[default]
     Undeclared,
     Macro(Rc<Macro>),
     Numeric(Num),
     Other,
 }
 
+/// Slots of the class cache (a power of two).
+const CACHE_SLOTS: usize = 64;
+
 #[derive(Debug)]
 pub struct Symbols {
     tables: Vec<FxHashMap<Rc<str>, Entry>>,
-    /// The class of the identifier looked up last, keyed by its name's allocation: a token
-    /// is looked up several times on its way through the interpreter (macro? string?
-    /// number?), and the lexer gives equal names of a file one allocation. Every change
-    /// to the tables clears it.
-    memo: RefCell<Option<(Rc<str>, Class)>>,
+    /// The classes of recently looked-up identifiers, one slot per hash of the name: a
+    /// token is looked up several times on its way through the interpreter (macro?
+    /// string? number?), and a loop body reads the same few names on every pass. A change
+    /// to a name clears its slot, or every slot while by-reference parameters (whose
+    /// class is another name's) are bound, and pushing or popping a table clears all.
+    cache: RefCell<Vec<Cached>>,
+    /// Slots filled under another generation are empty: clearing them all is a bump.
+    generation: u64,
+    /// The lowest table that may hold an `Entry::Ref`, if any does.
+    ref_floor: Option<usize>,
     /// Emptied tables kept for reuse: a macro call pushes one, and allocating its hash
     /// table anew each time costs as much as the bindings.
     spare: Vec<FxHashMap<Rc<str>, Entry>>,
@@ -64,18 +73,44 @@ impl Default for Symbols {
     fn default() -> Self {
         Symbols {
             tables: vec![FxHashMap::default()],
-            memo: RefCell::new(None),
+            cache: RefCell::new(vec![Cached::default(); CACHE_SLOTS]),
+            generation: 1,
+            ref_floor: None,
             spare: Vec::new(),
         }
     }
 }
 
+/// One slot of the class cache.
+#[derive(Clone, Debug, Default)]
+struct Cached {
+    generation: u64,
+    key: Option<Rc<str>>,
+    class: Class,
+}
+
+/// The cache slot of `name`: from its length and end bytes, which tell a scene's few hot
+/// names apart about as well as a full hash and cost far less.
+fn slot(name: &str) -> usize {
+    let b = name.as_bytes();
+    let (first, last) = (b.first().copied(), b.last().copied());
+    let h = b.len() * 31 + usize::from(first.unwrap_or(0)) * 7 + usize::from(last.unwrap_or(0));
+    h & (CACHE_SLOTS - 1)
+}
+
 impl Symbols {
-    /// The class of `name`, from the memo when `name` is the very string looked up last.
+    /// The class of `name`, from the cache when it holds it.
     pub fn classify(&self, name: &str) -> Class {
-        if let Some((key, class)) = &*self.memo.borrow() {
-            if std::ptr::eq(key.as_ref(), name) {
-                return class.clone();
+        let i = slot(name);
+        {
+            let cache = self.cache.borrow();
+            let c = &cache[i];
+            if c.generation == self.generation {
+                if let Some(key) = &c.key {
+                    if std::ptr::eq(key.as_ref(), name) || **key == *name {
+                        return c.class.clone();
+                    }
+                }
             }
         }
         let Some((_, key, entry)) = self.find_below(self.tables.len(), name) else {
@@ -86,23 +121,36 @@ impl Symbols {
             Entry::Value(v) => Num::from_value(v).map_or(Class::Other, Class::Numeric),
             _ => Class::Other,
         };
-        // A reference resolves to another name, which the memo's key could not stand for.
-        if std::ptr::eq(key.as_ref(), name) {
-            *self.memo.borrow_mut() = Some((key.clone(), class.clone()));
+        // A reference resolves to another name, which the cache's key could not stand for.
+        if std::ptr::eq(key.as_ref(), name) || **key == *name {
+            self.cache.borrow_mut()[i] = Cached {
+                generation: self.generation,
+                key: Some(key.clone()),
+                class: class.clone(),
+            };
         }
         class
     }
 
-    fn changed(&mut self) {
-        *self.memo.get_mut() = None;
+    /// Forgets cached classes a change to `name` may have made stale.
+    fn changed(&mut self, name: &str) {
+        if self.ref_floor.is_some() {
+            self.changed_all();
+        } else {
+            self.cache.get_mut()[slot(name)].generation = 0;
+        }
+    }
+
+    fn changed_all(&mut self) {
+        self.generation += 1;
     }
 
     pub fn push(&mut self) {
-        self.changed();
+        self.changed_all();
         self.tables.push(self.spare.pop().unwrap_or_default());
     }
     pub fn pop(&mut self) {
-        self.changed();
+        self.changed_all();
         if self.tables.len() > 1 {
             if let Some(mut t) = self.tables.pop() {
                 // A table that grew big (an include's) is not worth keeping around.
@@ -111,6 +159,9 @@ impl Symbols {
                     self.spare.push(t);
                 }
             }
+        }
+        if self.ref_floor.is_some_and(|f| f >= self.tables.len()) {
+            self.ref_floor = None;
         }
     }
     /// The index of the innermost table.
@@ -188,7 +239,7 @@ impl Symbols {
 
     /// The value `name` has as seen from table `depth` (tables above it ignored).
     pub fn get_mut_at(&mut self, depth: usize, name: &str) -> Option<&mut Value> {
-        self.changed();
+        self.changed(name);
         let (t, n) = self.locate_below(depth + 1, name)?;
         match self.tables[t].get_mut(&n)? {
             Entry::Value(v) => Some(v),
@@ -204,8 +255,20 @@ impl Symbols {
     /// `#declare` as seen from table `depth`: a declaration whose value came from a macro
     /// call must not land in that call's table, which is still open when the value ends.
     pub fn declare_at(&mut self, depth: usize, name: Rc<str>, entry: Entry) {
-        self.changed();
-        let (t, n) = self.locate_below(depth + 1, &name).unwrap_or((0, name));
+        self.changed(&name);
+        let limit = (depth + 1).min(self.tables.len());
+        // The common case, an entry that is not a reference, in one lookup per table.
+        for t in self.tables[..limit].iter_mut().rev() {
+            match t.get_mut(&*name) {
+                Some(Entry::Ref { .. }) => break,
+                Some(e) => {
+                    *e = entry;
+                    return;
+                }
+                None => {}
+            }
+        }
+        let (t, n) = self.locate_below(limit, &name).unwrap_or((0, name));
         self.tables[t].insert(n, entry);
     }
 
@@ -217,22 +280,37 @@ impl Symbols {
 
     /// `#local` into table `depth` (see `declare_at`).
     pub fn local_at(&mut self, depth: usize, name: Rc<str>, entry: Entry) {
-        self.changed();
+        self.changed(&name);
         let depth = depth.min(self.top());
+        match self.tables[depth].get_mut(&*name) {
+            Some(Entry::Ref { .. }) => {}
+            Some(e) => {
+                *e = entry;
+                return;
+            }
+            None => {
+                self.tables[depth].insert(name, entry);
+                return;
+            }
+        }
         let (t, n) = self.resolve(depth, name.clone()).unwrap_or((depth, name));
         self.tables[t].insert(n, entry);
     }
 
     /// Binds a macro parameter in the innermost table without writing through.
     pub fn bind(&mut self, name: Rc<str>, entry: Entry) {
-        self.changed();
+        self.changed(&name);
         let top = self.top();
+        if matches!(entry, Entry::Ref { .. }) {
+            self.changed_all();
+            self.ref_floor = Some(self.ref_floor.map_or(top, |f| f.min(top)));
+        }
         self.tables[top].insert(name, entry);
     }
 
     /// `#undef`: removes the innermost entry called `name`; false when there is none.
     pub fn undef(&mut self, name: &str) -> bool {
-        self.changed();
+        self.changed(name);
         let tables = self.tables.iter_mut().rev();
         tables.into_iter().any(|t| t.remove(name).is_some())
     }
@@ -269,6 +347,45 @@ mod tests {
         s.pop();
         assert_eq!(val(&s, "X"), 1.0);
         assert_eq!(val(&s, "Y"), 4.0);
+    }
+
+    fn class_value(s: &Symbols, n: &str) -> Option<f64> {
+        match s.classify(n) {
+            Class::Numeric(v) => Some(v.c[0]),
+            _ => None,
+        }
+    }
+
+    #[test]
+    fn cached_classes_follow_every_change() {
+        let mut s = Symbols::default();
+        let (x, y): (Rc<str>, Rc<str>) = ("X".into(), "Y".into());
+        s.declare(x.clone(), f(1.0));
+        s.declare(y.clone(), f(7.0));
+        assert_eq!(class_value(&s, "X"), Some(1.0));
+        assert_eq!(class_value(&s, &x), Some(1.0));
+        s.declare("X".into(), f(2.0));
+        assert_eq!(class_value(&s, &x), Some(2.0));
+        assert_eq!(class_value(&s, &y), Some(7.0));
+        s.push();
+        s.local(x.clone(), Entry::Value(Value::Str("s".into())));
+        assert!(matches!(s.classify(&x), Class::Other));
+        s.bind(
+            "P".into(),
+            Entry::Ref {
+                table: 0,
+                name: y.clone(),
+            },
+        );
+        assert_eq!(class_value(&s, "P"), Some(7.0));
+        // A change to the referenced name shows through the reference.
+        s.declare(y.clone(), f(8.0));
+        assert_eq!(class_value(&s, "P"), Some(8.0));
+        s.pop();
+        assert_eq!(class_value(&s, &x), Some(2.0));
+        assert!(matches!(s.classify("P"), Class::Undeclared));
+        assert!(s.undef("X"));
+        assert!(matches!(s.classify(&x), Class::Undeclared));
     }
 
     #[test]

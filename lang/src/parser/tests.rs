@@ -42,6 +42,15 @@ fn arithmetic_precedence_and_unary() {
     assert_eq!(eval("(0 ? 5 : 7)"), "7.0000000000");
     assert_eq!(eval("(2 = 2.0000000000001)"), "1.0000000000");
     assert_eq!(eval("(1 & 0 | 1)"), "1.0000000000");
+    // Every level is left-associative, and looser levels take the tighter ones whole.
+    assert_eq!(eval("10 - 4 - 3 + 12 / 3 / 2"), "5.0000000000");
+    assert_eq!(eval("(0 < 5 < 360)"), "1.0000000000");
+    assert_eq!(eval("(5 > 3 > 0.5)"), "1.0000000000");
+    assert_eq!(eval("(1 + 2 * 3 = 7 & 2 < 1 + 2 | 0)"), "1.0000000000");
+    assert_eq!(eval("(0 | 0 & 1 ? 4 : 2 * 3)"), "6.0000000000");
+    // A string comparison is a comparison operand of its own: `&` may follow it.
+    assert_eq!(eval("(\"a\" < \"b\" & 2 > 1)"), "1.0000000000");
+    assert!(error("#declare A = (\"a\" = \"a\" = 1);").contains("')'"));
 }
 
 #[test]
