@@ -3,7 +3,7 @@
 
 use super::describe::COLOUR_KEYWORDS;
 use super::expr::Num;
-use super::symbols::{Class, Entry};
+use super::symbols::Entry;
 use super::{Array, PResult, Parser, Value};
 use crate::lexer::TokenKind;
 use crate::source::Span;
@@ -89,7 +89,7 @@ impl Parser {
         };
         // The class (cached, and wanted again when the value reads the name) settles the
         // common case without a lookup of its own.
-        let maybe_function = matches!(self.symbols.classify(&name), Class::Other);
+        let maybe_function = self.symbols.is_other(&name);
         if subs.is_none()
             && maybe_function
             && matches!(self.symbols.get(&name), Some(Value::Function(_)))
@@ -194,7 +194,7 @@ impl Parser {
                 .raw_peek()
                 .is_some_and(|t| t.kind == TokenKind::Punct(p))
         };
-        if !matches!(self.symbols.classify(n), Class::Other) {
+        if !self.symbols.is_other(n) {
             return false;
         }
         match self.symbols.get(n) {

@@ -3,7 +3,6 @@
 //! arithmetic levels; parentheses, function arguments and conditions parse the full grammar.
 
 use super::flow::EPSILON;
-use super::symbols::Class;
 use super::{PResult, Parser, Value};
 use crate::ast::Colour;
 use crate::lexer::TokenKind;
@@ -338,7 +337,7 @@ impl Parser {
         let TokenKind::Ident(name) = &self.peeked().kind else {
             unreachable!()
         };
-        if let Class::Numeric(n) = self.symbols.classify(name) {
+        if let Some(n) = self.symbols.numeric(name) {
             self.next()?;
             return Ok(n);
         }

@@ -4,7 +4,6 @@
 
 use super::body::{self, Body};
 use super::flow::Cond;
-use super::symbols::Class;
 use super::{PResult, Parser};
 use crate::diag::{ChainLink, Diagnostic};
 use crate::lexer::{self, Token, TokenKind, Tokens};
@@ -339,9 +338,9 @@ impl Parser {
             let t = self.raw()?;
             match &t.kind {
                 TokenKind::Punct("#") => self.directive(t.span)?,
-                TokenKind::Ident(name) => match self.symbols.classify(name) {
-                    Class::Macro(m) => self.invoke_macro(m, t.span)?,
-                    _ => {
+                TokenKind::Ident(name) => match self.symbols.macro_named(name) {
+                    Some(m) => self.invoke_macro(m, t.span)?,
+                    None => {
                         if !self.deprecated.is_empty() {
                             self.note_use(name, t.span);
                         }

@@ -1,7 +1,6 @@
 //! String expressions: literals (escapes interpreted here, not in the lexer), string
 //! identifiers and the string functions `str vstr concat chr substr strupr strlwr`.
 
-use super::symbols::Class;
 use super::{PResult, Parser, Value};
 use crate::lexer::TokenKind;
 use crate::source::Span;
@@ -17,7 +16,7 @@ pub(super) fn starts_string(p: &mut Parser) -> PResult<bool> {
     Ok(match &p.peeked().kind {
         TokenKind::Str(_) => true,
         TokenKind::Keyword(k) => STRING_FUNCTIONS.contains(k),
-        TokenKind::Ident(n) if !matches!(p.symbols.classify(n), Class::Other) => false,
+        TokenKind::Ident(n) if !p.symbols.is_other(n) => false,
         TokenKind::Ident(n) => match p.symbols.get(n) {
             Some(Value::Str(_)) => true,
             // An element of a string array; the whole array is not a string.

@@ -56,14 +56,13 @@ pub struct Symbols {
     tables: Vec<FxHashMap<Rc<str>, Entry>>,
     /// The classes of recently looked-up identifiers, one slot per hash of the name: a
     /// token is looked up several times on its way through the interpreter (macro?
-    /// string? number?), and a loop body reads the same few names on every pass. A change
-    /// to a name clears its slot, or every slot while by-reference parameters (whose
-    /// class is another name's) are bound, and pushing or popping a table clears all.
+    /// string? number?), and a loop body reads the same few names on every pass. Only
+    /// names that resolve to an entry of their own are cached (not a by-reference
+    /// parameter of another name), so a change to a name's entries can only make that
+    /// name's slot stale; it clears that slot, and popping a table clears its names'.
     cache: RefCell<Vec<Cached>>,
     /// Slots filled under another generation are empty: clearing them all is a bump.
     generation: u64,
-    /// The lowest table that may hold an `Entry::Ref`, if any does.
-    ref_floor: Option<usize>,
     /// Emptied tables kept for reuse: a macro call pushes one, and allocating its hash
     /// table anew each time costs as much as the bindings.
     spare: Vec<FxHashMap<Rc<str>, Entry>>,
@@ -75,7 +74,6 @@ impl Default for Symbols {
             tables: vec![FxHashMap::default()],
             cache: RefCell::new(vec![Cached::default(); CACHE_SLOTS]),
             generation: 1,
-            ref_floor: None,
             spare: Vec::new(),
         }
     }
@@ -100,68 +98,92 @@ fn slot(name: &str) -> usize {
 
 impl Symbols {
     /// The class of `name`, from the cache when it holds it.
+    #[cfg(test)]
     pub fn classify(&self, name: &str) -> Class {
+        self.with_class(name, Class::clone)
+    }
+    /// Whether `name` is declared as something other than a macro or a number.
+    pub fn is_other(&self, name: &str) -> bool {
+        self.with_class(name, |c| matches!(c, Class::Other))
+    }
+    /// The value of `name` if it is a number.
+    pub fn numeric(&self, name: &str) -> Option<Num> {
+        self.with_class(name, |c| match c {
+            Class::Numeric(n) => Some(*n),
+            _ => None,
+        })
+    }
+    /// The macro `name` names, if it names one.
+    pub fn macro_named(&self, name: &str) -> Option<Rc<Macro>> {
+        self.with_class(name, |c| match c {
+            Class::Macro(m) => Some(m.clone()),
+            _ => None,
+        })
+    }
+
+    /// `f` of the class of `name`: the hot paths ask several questions of the same few
+    /// names, and answering from a borrowed class spares copying it.
+    #[inline]
+    fn with_class<R>(&self, name: &str, f: impl FnOnce(&Class) -> R) -> R {
         let i = slot(name);
         {
             let cache = self.cache.borrow();
             let c = &cache[i];
-            if c.generation == self.generation {
-                if let Some(key) = &c.key {
-                    if std::ptr::eq(key.as_ref(), name) || **key == *name {
-                        return c.class.clone();
-                    }
-                }
+            let hit = |k: &str| std::ptr::eq(k, name) || k == name;
+            if c.generation == self.generation && c.key.as_deref().is_some_and(hit) {
+                return f(&c.class);
             }
         }
+        self.with_class_uncached(i, name, f)
+    }
+
+    /// `with_class` looking `name` up in the tables (and filling cache slot `i`).
+    #[inline(never)]
+    fn with_class_uncached<R>(&self, i: usize, name: &str, f: impl FnOnce(&Class) -> R) -> R {
         let Some((_, key, entry)) = self.find_below(self.tables.len(), name) else {
-            return Class::Undeclared;
+            return f(&Class::Undeclared);
         };
         let class = match entry {
             Entry::Macro(m) => Class::Macro(m.clone()),
             Entry::Value(v) => Num::from_value(v).map_or(Class::Other, Class::Numeric),
             _ => Class::Other,
         };
+        let r = f(&class);
         // A reference resolves to another name, which the cache's key could not stand for.
         if std::ptr::eq(key.as_ref(), name) || **key == *name {
             self.cache.borrow_mut()[i] = Cached {
                 generation: self.generation,
                 key: Some(key.clone()),
-                class: class.clone(),
+                class,
             };
         }
-        class
+        r
     }
 
-    /// Forgets cached classes a change to `name` may have made stale.
+    /// Forgets the cached class of `name`, whose entries are changing.
     fn changed(&mut self, name: &str) {
-        if self.ref_floor.is_some() {
-            self.changed_all();
-        } else {
-            self.cache.get_mut()[slot(name)].generation = 0;
-        }
+        self.cache.get_mut()[slot(name)].generation = 0;
     }
 
-    fn changed_all(&mut self) {
-        self.generation += 1;
-    }
-
+    /// A new, empty table changes no name's class.
     pub fn push(&mut self) {
-        self.changed_all();
         self.tables.push(self.spare.pop().unwrap_or_default());
     }
     pub fn pop(&mut self) {
-        self.changed_all();
         if self.tables.len() > 1 {
             if let Some(mut t) = self.tables.pop() {
+                if t.len() > CACHE_SLOTS / 4 {
+                    self.generation += 1;
+                } else {
+                    t.keys()
+                        .for_each(|k| self.cache.get_mut()[slot(k)].generation = 0);
+                }
                 // A table that grew big (an include's) is not worth keeping around.
                 if t.capacity() <= 64 && self.spare.len() < 64 {
                     t.clear();
                     self.spare.push(t);
                 }
             }
-        }
-        if self.ref_floor.is_some_and(|f| f >= self.tables.len()) {
-            self.ref_floor = None;
         }
     }
     /// The index of the innermost table.
@@ -241,6 +263,7 @@ impl Symbols {
     pub fn get_mut_at(&mut self, depth: usize, name: &str) -> Option<&mut Value> {
         self.changed(name);
         let (t, n) = self.locate_below(depth + 1, name)?;
+        self.changed(&n);
         match self.tables[t].get_mut(&n)? {
             Entry::Value(v) => Some(v),
             _ => None,
@@ -269,6 +292,7 @@ impl Symbols {
             }
         }
         let (t, n) = self.locate_below(limit, &name).unwrap_or((0, name));
+        self.changed(&n);
         self.tables[t].insert(n, entry);
     }
 
@@ -294,6 +318,7 @@ impl Symbols {
             }
         }
         let (t, n) = self.resolve(depth, name.clone()).unwrap_or((depth, name));
+        self.changed(&n);
         self.tables[t].insert(n, entry);
     }
 
@@ -301,10 +326,6 @@ impl Symbols {
     pub fn bind(&mut self, name: Rc<str>, entry: Entry) {
         self.changed(&name);
         let top = self.top();
-        if matches!(entry, Entry::Ref { .. }) {
-            self.changed_all();
-            self.ref_floor = Some(self.ref_floor.map_or(top, |f| f.min(top)));
-        }
         self.tables[top].insert(name, entry);
     }
 
@@ -386,6 +407,24 @@ mod tests {
         assert!(matches!(s.classify("P"), Class::Undeclared));
         assert!(s.undef("X"));
         assert!(matches!(s.classify(&x), Class::Undeclared));
+        // A parameter bound by reference to an outer entry of the same name.
+        s.declare(x.clone(), f(3.0));
+        assert_eq!(class_value(&s, &x), Some(3.0));
+        s.push();
+        s.bind(
+            x.clone(),
+            Entry::Ref {
+                table: 0,
+                name: x.clone(),
+            },
+        );
+        assert_eq!(class_value(&s, &x), Some(3.0));
+        s.local(x.clone(), f(4.0));
+        assert_eq!(class_value(&s, &x), Some(4.0));
+        s.bind(x.clone(), f(5.0));
+        assert_eq!(class_value(&s, &x), Some(5.0));
+        s.pop();
+        assert_eq!(class_value(&s, &x), Some(4.0));
     }
 
     #[test]
