@@ -1,8 +1,8 @@
 //! `#include`: POV-Ray's search order (brief §10.6) — the current directory first, then each
 //! library path in order, then the same again with `.inc` appended — and nesting limits.
 
+use super::stream::Link;
 use super::{PResult, Parser, MAX_INCLUDE_DEPTH};
-use crate::diag::ChainLink;
 use crate::lexer::TokenKind;
 use crate::source::Span;
 use std::path::{Path, PathBuf};
@@ -87,7 +87,7 @@ impl Parser {
         };
         let body = self.stream.load_body(opened, path, text);
         self.symbols.push();
-        self.stream.push_file(body, Some(ChainLink::Include { at }));
+        self.stream.push_file(body, Some(Link::Include { at }));
         Ok(())
     }
 }

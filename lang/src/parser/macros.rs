@@ -3,10 +3,9 @@
 //! a new frame. Nesting is limited so runaway recursion is an error, not a stack overflow.
 
 use super::body::Body;
-use super::stream::{Frame, FrameKind};
+use super::stream::{Frame, FrameKind, Link};
 use super::symbols::{Entry, Macro};
 use super::{PResult, Parser, MAX_MACRO_DEPTH};
-use crate::diag::ChainLink;
 use crate::lexer::TokenKind;
 use crate::source::Span;
 use std::rc::Rc;
@@ -106,10 +105,7 @@ impl Parser {
             pos: m.start,
             end: m.end,
             kind: FrameKind::Macro,
-            link: Some(ChainLink::Macro {
-                name: m.name.to_string(),
-                at,
-            }),
+            link: Some(Link::Macro { mac: m, at }),
             conds: Vec::new(),
             own_table: true,
         });

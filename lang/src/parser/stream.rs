@@ -4,6 +4,7 @@
 
 use super::body::{self, Body};
 use super::flow::Cond;
+use super::symbols::Macro;
 use super::{PResult, Parser};
 use crate::diag::{ChainLink, Diagnostic};
 use crate::lexer::{self, Token, TokenKind, Tokens};
@@ -22,6 +23,25 @@ pub(crate) enum FrameKind {
     Macro,
 }
 
+/// How a frame was entered. The diagnostic chain is made from these only when a
+/// diagnostic needs it, so a macro call does not copy its name.
+pub(crate) enum Link {
+    Include { at: Span },
+    Macro { mac: Rc<Macro>, at: Span },
+}
+
+impl Link {
+    fn chain_link(&self) -> ChainLink {
+        match self {
+            Link::Include { at } => ChainLink::Include { at: *at },
+            Link::Macro { mac, at } => ChainLink::Macro {
+                name: mac.name.to_string(),
+                at: *at,
+            },
+        }
+    }
+}
+
 pub(crate) struct Frame {
     pub tokens: Body,
     pub pos: usize,
@@ -29,7 +49,7 @@ pub(crate) struct Frame {
     pub end: usize,
     pub kind: FrameKind,
     /// How this frame was entered (absent for the main file).
-    pub link: Option<ChainLink>,
+    pub link: Option<Link>,
     /// Open `#if`/`#while`/`#for`/`#switch` blocks of this frame, innermost last.
     pub conds: Vec<Cond>,
     /// Whether the frame pushed a symbol table that must be popped when it ends.
@@ -134,7 +154,7 @@ impl Stream {
     pub(crate) fn push_file(
         &mut self,
         (tokens, error): (Body, Option<Box<Diagnostic>>),
-        link: Option<ChainLink>,
+        link: Option<Link>,
     ) {
         let own_table = link.is_some();
         let kind = FrameKind::File { error };
@@ -201,7 +221,7 @@ impl Stream {
         self.frames
             .iter()
             .rev()
-            .filter_map(|f| f.link.clone())
+            .filter_map(|f| f.link.as_ref().map(Link::chain_link))
             .collect()
     }
 
