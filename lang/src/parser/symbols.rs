@@ -39,22 +39,30 @@ pub enum Entry {
 
 /// What an identifier names, as far as the interpreter's hot paths need to know: whether
 /// to expand a macro, and a number's value. Everything else takes the general lookup.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub enum Class {
+    #[default]
     Undeclared,
     Macro(Rc<Macro>),
     Numeric(Num),
     Other,
 }
 
+/// Slots of the class cache (a power of two).
+const CACHE_SLOTS: usize = 64;
+
 #[derive(Debug)]
 pub struct Symbols {
     tables: Vec<FxHashMap<Rc<str>, Entry>>,
-    /// The class of the identifier looked up last, keyed by its name's allocation: a token
-    /// is looked up several times on its way through the interpreter (macro? string?
-    /// number?), and the lexer gives equal names of a file one allocation. Every change
-    /// to the tables clears it.
-    memo: RefCell<Option<(Rc<str>, Class)>>,
+    /// The classes of recently looked-up identifiers, one slot per hash of the name: a
+    /// token is looked up several times on its way through the interpreter (macro?
+    /// string? number?), and a loop body reads the same few names on every pass. Only
+    /// names that resolve to an entry of their own are cached (not a by-reference
+    /// parameter of another name), so a change to a name's entries can only make that
+    /// name's slot stale; it clears that slot, and popping a table clears its names'.
+    cache: RefCell<Vec<Cached>>,
+    /// Slots filled under another generation are empty: clearing them all is a bump.
+    generation: u64,
     /// Emptied tables kept for reuse: a macro call pushes one, and allocating its hash
     /// table anew each time costs as much as the bindings.
     spare: Vec<FxHashMap<Rc<str>, Entry>>,
@@ -64,47 +72,112 @@ impl Default for Symbols {
     fn default() -> Self {
         Symbols {
             tables: vec![FxHashMap::default()],
-            memo: RefCell::new(None),
+            cache: RefCell::new(vec![Cached::default(); CACHE_SLOTS]),
+            generation: 1,
             spare: Vec::new(),
         }
     }
 }
 
+/// One slot of the class cache.
+#[derive(Clone, Debug, Default)]
+struct Cached {
+    generation: u64,
+    key: Option<Rc<str>>,
+    class: Class,
+}
+
+/// The cache slot of `name`: from its length and end bytes, which tell a scene's few hot
+/// names apart about as well as a full hash and cost far less.
+fn slot(name: &str) -> usize {
+    let b = name.as_bytes();
+    let (first, last) = (b.first().copied(), b.last().copied());
+    let h = b.len() * 31 + usize::from(first.unwrap_or(0)) * 7 + usize::from(last.unwrap_or(0));
+    h & (CACHE_SLOTS - 1)
+}
+
 impl Symbols {
-    /// The class of `name`, from the memo when `name` is the very string looked up last.
+    /// The class of `name`, from the cache when it holds it.
+    #[cfg(test)]
     pub fn classify(&self, name: &str) -> Class {
-        if let Some((key, class)) = &*self.memo.borrow() {
-            if std::ptr::eq(key.as_ref(), name) {
-                return class.clone();
+        self.with_class(name, Class::clone)
+    }
+    /// Whether `name` is declared as something other than a macro or a number.
+    pub fn is_other(&self, name: &str) -> bool {
+        self.with_class(name, |c| matches!(c, Class::Other))
+    }
+    /// The value of `name` if it is a number.
+    pub fn numeric(&self, name: &str) -> Option<Num> {
+        self.with_class(name, |c| match c {
+            Class::Numeric(n) => Some(*n),
+            _ => None,
+        })
+    }
+    /// The macro `name` names, if it names one.
+    pub fn macro_named(&self, name: &str) -> Option<Rc<Macro>> {
+        self.with_class(name, |c| match c {
+            Class::Macro(m) => Some(m.clone()),
+            _ => None,
+        })
+    }
+
+    /// `f` of the class of `name`: the hot paths ask several questions of the same few
+    /// names, and answering from a borrowed class spares copying it.
+    #[inline]
+    fn with_class<R>(&self, name: &str, f: impl FnOnce(&Class) -> R) -> R {
+        let i = slot(name);
+        {
+            let cache = self.cache.borrow();
+            let c = &cache[i];
+            let hit = |k: &str| std::ptr::eq(k, name) || k == name;
+            if c.generation == self.generation && c.key.as_deref().is_some_and(hit) {
+                return f(&c.class);
             }
         }
+        self.with_class_uncached(i, name, f)
+    }
+
+    /// `with_class` looking `name` up in the tables (and filling cache slot `i`).
+    #[inline(never)]
+    fn with_class_uncached<R>(&self, i: usize, name: &str, f: impl FnOnce(&Class) -> R) -> R {
         let Some((_, key, entry)) = self.find_below(self.tables.len(), name) else {
-            return Class::Undeclared;
+            return f(&Class::Undeclared);
         };
         let class = match entry {
             Entry::Macro(m) => Class::Macro(m.clone()),
             Entry::Value(v) => Num::from_value(v).map_or(Class::Other, Class::Numeric),
             _ => Class::Other,
         };
-        // A reference resolves to another name, which the memo's key could not stand for.
-        if std::ptr::eq(key.as_ref(), name) {
-            *self.memo.borrow_mut() = Some((key.clone(), class.clone()));
+        let r = f(&class);
+        // A reference resolves to another name, which the cache's key could not stand for.
+        if std::ptr::eq(key.as_ref(), name) || **key == *name {
+            self.cache.borrow_mut()[i] = Cached {
+                generation: self.generation,
+                key: Some(key.clone()),
+                class,
+            };
         }
-        class
+        r
     }
 
-    fn changed(&mut self) {
-        *self.memo.get_mut() = None;
+    /// Forgets the cached class of `name`, whose entries are changing.
+    fn changed(&mut self, name: &str) {
+        self.cache.get_mut()[slot(name)].generation = 0;
     }
 
+    /// A new, empty table changes no name's class.
     pub fn push(&mut self) {
-        self.changed();
         self.tables.push(self.spare.pop().unwrap_or_default());
     }
     pub fn pop(&mut self) {
-        self.changed();
         if self.tables.len() > 1 {
             if let Some(mut t) = self.tables.pop() {
+                if t.len() > CACHE_SLOTS / 4 {
+                    self.generation += 1;
+                } else {
+                    t.keys()
+                        .for_each(|k| self.cache.get_mut()[slot(k)].generation = 0);
+                }
                 // A table that grew big (an include's) is not worth keeping around.
                 if t.capacity() <= 64 && self.spare.len() < 64 {
                     t.clear();
@@ -188,8 +261,9 @@ impl Symbols {
 
     /// The value `name` has as seen from table `depth` (tables above it ignored).
     pub fn get_mut_at(&mut self, depth: usize, name: &str) -> Option<&mut Value> {
-        self.changed();
+        self.changed(name);
         let (t, n) = self.locate_below(depth + 1, name)?;
+        self.changed(&n);
         match self.tables[t].get_mut(&n)? {
             Entry::Value(v) => Some(v),
             _ => None,
@@ -204,8 +278,21 @@ impl Symbols {
     /// `#declare` as seen from table `depth`: a declaration whose value came from a macro
     /// call must not land in that call's table, which is still open when the value ends.
     pub fn declare_at(&mut self, depth: usize, name: Rc<str>, entry: Entry) {
-        self.changed();
-        let (t, n) = self.locate_below(depth + 1, &name).unwrap_or((0, name));
+        self.changed(&name);
+        let limit = (depth + 1).min(self.tables.len());
+        // The common case, an entry that is not a reference, in one lookup per table.
+        for t in self.tables[..limit].iter_mut().rev() {
+            match t.get_mut(&*name) {
+                Some(Entry::Ref { .. }) => break,
+                Some(e) => {
+                    *e = entry;
+                    return;
+                }
+                None => {}
+            }
+        }
+        let (t, n) = self.locate_below(limit, &name).unwrap_or((0, name));
+        self.changed(&n);
         self.tables[t].insert(n, entry);
     }
 
@@ -217,22 +304,34 @@ impl Symbols {
 
     /// `#local` into table `depth` (see `declare_at`).
     pub fn local_at(&mut self, depth: usize, name: Rc<str>, entry: Entry) {
-        self.changed();
+        self.changed(&name);
         let depth = depth.min(self.top());
+        match self.tables[depth].get_mut(&*name) {
+            Some(Entry::Ref { .. }) => {}
+            Some(e) => {
+                *e = entry;
+                return;
+            }
+            None => {
+                self.tables[depth].insert(name, entry);
+                return;
+            }
+        }
         let (t, n) = self.resolve(depth, name.clone()).unwrap_or((depth, name));
+        self.changed(&n);
         self.tables[t].insert(n, entry);
     }
 
     /// Binds a macro parameter in the innermost table without writing through.
     pub fn bind(&mut self, name: Rc<str>, entry: Entry) {
-        self.changed();
+        self.changed(&name);
         let top = self.top();
         self.tables[top].insert(name, entry);
     }
 
     /// `#undef`: removes the innermost entry called `name`; false when there is none.
     pub fn undef(&mut self, name: &str) -> bool {
-        self.changed();
+        self.changed(name);
         let tables = self.tables.iter_mut().rev();
         tables.into_iter().any(|t| t.remove(name).is_some())
     }
@@ -269,6 +368,63 @@ mod tests {
         s.pop();
         assert_eq!(val(&s, "X"), 1.0);
         assert_eq!(val(&s, "Y"), 4.0);
+    }
+
+    fn class_value(s: &Symbols, n: &str) -> Option<f64> {
+        match s.classify(n) {
+            Class::Numeric(v) => Some(v.c[0]),
+            _ => None,
+        }
+    }
+
+    #[test]
+    fn cached_classes_follow_every_change() {
+        let mut s = Symbols::default();
+        let (x, y): (Rc<str>, Rc<str>) = ("X".into(), "Y".into());
+        s.declare(x.clone(), f(1.0));
+        s.declare(y.clone(), f(7.0));
+        assert_eq!(class_value(&s, "X"), Some(1.0));
+        assert_eq!(class_value(&s, &x), Some(1.0));
+        s.declare("X".into(), f(2.0));
+        assert_eq!(class_value(&s, &x), Some(2.0));
+        assert_eq!(class_value(&s, &y), Some(7.0));
+        s.push();
+        s.local(x.clone(), Entry::Value(Value::Str("s".into())));
+        assert!(matches!(s.classify(&x), Class::Other));
+        s.bind(
+            "P".into(),
+            Entry::Ref {
+                table: 0,
+                name: y.clone(),
+            },
+        );
+        assert_eq!(class_value(&s, "P"), Some(7.0));
+        // A change to the referenced name shows through the reference.
+        s.declare(y.clone(), f(8.0));
+        assert_eq!(class_value(&s, "P"), Some(8.0));
+        s.pop();
+        assert_eq!(class_value(&s, &x), Some(2.0));
+        assert!(matches!(s.classify("P"), Class::Undeclared));
+        assert!(s.undef("X"));
+        assert!(matches!(s.classify(&x), Class::Undeclared));
+        // A parameter bound by reference to an outer entry of the same name.
+        s.declare(x.clone(), f(3.0));
+        assert_eq!(class_value(&s, &x), Some(3.0));
+        s.push();
+        s.bind(
+            x.clone(),
+            Entry::Ref {
+                table: 0,
+                name: x.clone(),
+            },
+        );
+        assert_eq!(class_value(&s, &x), Some(3.0));
+        s.local(x.clone(), f(4.0));
+        assert_eq!(class_value(&s, &x), Some(4.0));
+        s.bind(x.clone(), f(5.0));
+        assert_eq!(class_value(&s, &x), Some(5.0));
+        s.pop();
+        assert_eq!(class_value(&s, &x), Some(4.0));
     }
 
     #[test]
