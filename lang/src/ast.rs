@@ -540,6 +540,10 @@ pub struct Normal {
     pub map: NormalMap,
     /// `accuracy` (POV-Ray's delta of the sampling tetrahedron), default 0.02.
     pub accuracy: f64,
+    /// `no_bump_scale` (on the normal, or on the texture holding it): the normal is not
+    /// normalised as it is turned into and out of pattern space, so the bumps' depth
+    /// follows the pattern's scale.
+    pub no_bump_scale: bool,
 }
 
 impl Default for Normal {
@@ -552,6 +556,7 @@ impl Default for Normal {
             transform: Transform::IDENTITY,
             map: NormalMap::None,
             accuracy: 0.02,
+            no_bump_scale: false,
         }
     }
 }

@@ -76,6 +76,9 @@ pub struct NormalFn {
     map: Map,
     /// Block-level `uv_mapping`: looked up at the hit's (u, v, 0), not the given point.
     at_uv: bool,
+    /// `no_bump_scale`: the normal keeps the length the pattern's transforms give it, so
+    /// the same bumps tilt it less where the pattern is scaled down.
+    keep_length: bool,
 }
 
 impl NormalFn {
@@ -124,23 +127,53 @@ impl NormalFn {
             delta: single(accuracy),
             map,
             at_uv: false,
+            keep_length: n.no_bump_scale,
         })
     }
 
     /// The perturbed unit normal at texture-space point `p` for unit normal `n`.
     pub fn perturb(&self, n: Vec3, p: Vec3) -> Vec3 {
+        let np = self.perturb_unscaled(n, p);
+        if self.keep_length {
+            np.normalize()
+        } else {
+            np
+        }
+    }
+
+    /// POV-Ray's `Perturb_Normal`: turned into pattern space, perturbed there and turned
+    /// back, normalised on the way in and out unless `no_bump_scale` (then the caller
+    /// normalises the result, as the shader does).
+    fn perturb_unscaled(&self, n: Vec3, p: Vec3) -> Vec3 {
         let p = if self.at_uv {
             surface_patterns::uv_or(p)
         } else {
             p
         };
         let q = self.lookup.point(p);
-        let mut nt = n.normalize();
+        let mut nt = self.rescaled(n);
         for t in self.lookup.inverse_transforms() {
             nt = t.normal(nt);
         }
-        let np = self.perturb_pattern_space(nt.normalize(), q);
-        self.unwarp(np)
+        let np = self.perturb_pattern_space(self.rescaled(nt), q);
+        let mut nw = self.rescaled(np);
+        for t in self.lookup.inverse_transforms().rev() {
+            nw = t.inverse().normal(nw);
+        }
+        if matches!(self.map, Map::Normals(_)) {
+            // A normal_map's blend is always normalised at the end.
+            return nw.normalize();
+        }
+        self.rescaled(nw)
+    }
+
+    /// `n` normalised, unless `no_bump_scale` keeps its length.
+    fn rescaled(&self, n: Vec3) -> Vec3 {
+        if self.keep_length {
+            n
+        } else {
+            n.normalize()
+        }
     }
 
     /// [`NormalFn::perturb`] for a layer under patterned textures whose transforms are
@@ -151,15 +184,6 @@ impl NormalFn {
         };
         let np = self.perturb(t.normal(n).normalize(), p);
         t.inverse().normal(np).normalize()
-    }
-
-    /// Pattern space → texture space, normalised (`UnWarp_Normal`).
-    fn unwarp(&self, n: Vec3) -> Vec3 {
-        let mut nw = n.normalize();
-        for t in self.lookup.inverse_transforms().rev() {
-            nw = t.inverse().normal(nw);
-        }
-        nw.normalize()
     }
 
     fn perturb_pattern_space(&self, n: Vec3, q: Vec3) -> Vec3 {
@@ -205,7 +229,12 @@ impl NormalFn {
     /// `normal_map`: the two entries around the pattern value each perturb the normal
     /// (at the warped point), and the results are blended linearly.
     fn blend_normals(&self, entries: &[(f64, Option<NormalFn>)], n: Vec3, q: Vec3) -> Vec3 {
-        let sub = |i: usize| entries[i].1.as_ref().map_or(n, |f| f.perturb(n, q));
+        let sub = |i: usize| {
+            entries[i]
+                .1
+                .as_ref()
+                .map_or(n, |f| f.perturb_unscaled(n, q))
+        };
         match patterns::search_blend_map(entries, self.lookup.value(q)) {
             None => n,
             Some(BlendPick::One(i)) => sub(i),

@@ -61,8 +61,12 @@ pub(super) fn parse_texture_body(p: &mut Parser) -> PResult<Vec<Texture>> {
         None => (vec![default_texture(p)], false),
     };
     modified |= parse_pnf_idents(p, &mut layers[0])?;
-    while parse_texture_item(p, &mut layers)? {
+    let mut no_bump_scale = false;
+    while parse_texture_item(p, &mut layers, &mut no_bump_scale)? {
         modified = true;
+    }
+    if no_bump_scale {
+        pigment::mark_no_bump_scale(&mut layers);
     }
     if modified {
         return Ok(layers);
@@ -149,12 +153,17 @@ fn parse_pnf_idents(p: &mut Parser, layer: &mut Texture) -> PResult<bool> {
 
 /// `pigment`, `normal`, `finish` or a transform inside `texture {}`; they modify the top
 /// layer, transforms move every layer.
-fn parse_texture_item(p: &mut Parser, layers: &mut [Texture]) -> PResult<bool> {
+fn parse_texture_item(
+    p: &mut Parser,
+    layers: &mut [Texture],
+    no_bump_scale: &mut bool,
+) -> PResult<bool> {
     if let Some(t) = parse_transform_item(p)? {
         transform_textures(layers, &t);
         return Ok(true);
     }
     if p.eat_keyword("no_bump_scale")? {
+        *no_bump_scale = true;
         return Ok(true);
     }
     parse_pnf_block(p, &mut layers[0])
@@ -317,7 +326,7 @@ pub fn parse_declared_texture(p: &mut Parser) -> PResult<Vec<Texture>> {
 
 #[cfg(test)]
 mod tests {
-    use crate::ast::{Pattern, Texture};
+    use crate::ast::{Normal, NormalMap, Pattern, Texture};
 
     fn layers(src: &str) -> Vec<Texture> {
         super::super::test_scene(src).objects[0].texture.clone()
@@ -343,6 +352,24 @@ mod tests {
             colours(&t),
             [(0.0, 1.0, 0.0), (1.0, 0.0, 0.0), (1.0, 1.0, 1.0)]
         );
+    }
+
+    #[test]
+    fn no_bump_scale_reaches_the_top_normal_and_its_map_entries() {
+        let t = layers(
+            "sphere { 0, 1 texture { no_bump_scale normal { gradient x normal_map { \
+             [0 bumps] [1 dents] } } } }",
+        );
+        let flagged = |n: &Normal| n.no_bump_scale;
+        let top = t[0].normal.as_ref().unwrap();
+        let NormalMap::Normals(entries) = &top.map else {
+            panic!("no normal_map: {:?}", top.map);
+        };
+        assert!(flagged(top) && entries.iter().all(|(_, e)| flagged(e)));
+        let t = layers("sphere { 0, 1 normal { bumps no_bump_scale } }");
+        assert!(flagged(t[0].normal.as_ref().unwrap()));
+        let t = layers("sphere { 0, 1 normal { bumps } }");
+        assert!(!flagged(t[0].normal.as_ref().unwrap()));
     }
 
     #[test]

@@ -41,6 +41,7 @@ struct Work {
     transform: Transform,
     amount: f64,
     accuracy: f64,
+    no_bump_scale: bool,
     /// The solid colour was written in this block (a default or inherited one may still
     /// take a map, as POV-Ray's "no pattern" does).
     solid_here: bool,
@@ -59,6 +60,7 @@ impl Work {
             transform: pg.transform,
             amount: 0.0,
             accuracy: 0.02,
+            no_bump_scale: false,
             solid_here: false,
         }
     }
@@ -87,6 +89,7 @@ impl Work {
             transform: n.transform,
             amount: n.amount,
             accuracy: n.accuracy,
+            no_bump_scale: n.no_bump_scale,
             solid_here: false,
         }
     }
@@ -94,23 +97,33 @@ impl Work {
     /// `#default { normal { bump_size A } }` still hands its amount to later normals.
     fn into_normal(self) -> Option<Normal> {
         let pattern = self.pattern.unwrap_or(Pattern::Solid(Colour::BLACK));
-        Some(Normal {
+        let mut n = Normal {
             pattern,
             amount: self.amount,
             modifiers: self.modifiers,
             transform: self.transform,
             map: self.normal_map,
             accuracy: self.accuracy,
-        })
+            no_bump_scale: false,
+        };
+        if self.no_bump_scale {
+            mark_normal_no_bump_scale(&mut n);
+        }
+        Some(n)
     }
     fn into_texture_pattern(self) -> Option<TexturePattern> {
-        Some(TexturePattern {
+        let mut tp = TexturePattern {
             pattern: self.pattern?,
             list: self.textures,
             map: self.texture_map,
             modifiers: self.modifiers,
             transform: self.transform,
-        })
+        };
+        if self.no_bump_scale {
+            let entries = tp.list.iter_mut().chain(tp.map.iter_mut().map(|(_, l)| l));
+            entries.for_each(|l| mark_no_bump_scale(l));
+        }
+        Some(tp)
     }
     fn is_unsupported(&self) -> bool {
         matches!(self.pattern, Some(Pattern::Unsupported { .. }))
@@ -122,6 +135,31 @@ impl Work {
             self.modifiers.warps.push(Warp::Transform(t));
         }
         self.modifiers.warps.push(warp);
+    }
+}
+
+/// `no_bump_scale` on a layered texture: as POV-Ray hands the flag down when it finishes
+/// the texture, it reaches the top layer's normal, or the entries of its pattern.
+pub(super) fn mark_no_bump_scale(layers: &mut [Texture]) {
+    let Some(top) = layers.first_mut() else {
+        return;
+    };
+    if let Some(n) = &mut top.normal {
+        mark_normal_no_bump_scale(n);
+    }
+    if let Some(tp) = &mut top.pattern {
+        let entries = tp.list.iter_mut().chain(tp.map.iter_mut().map(|(_, l)| l));
+        entries.for_each(|l| mark_no_bump_scale(l));
+    }
+}
+
+/// The flag on a normal also holds for its `normal_map` entries.
+fn mark_normal_no_bump_scale(n: &mut Normal) {
+    n.no_bump_scale = true;
+    if let NormalMap::Normals(entries) = &mut n.map {
+        entries
+            .iter_mut()
+            .for_each(|(_, e)| mark_normal_no_bump_scale(e));
     }
 }
 
@@ -420,6 +458,7 @@ fn parse_other_modifier(
         }
         "no_bump_scale" => {
             p.next()?;
+            w.no_bump_scale = true;
         }
         _ if w.is_unsupported() => skip_item(p, "pigment")?,
         _ => return Ok(false),
