@@ -1,36 +1,28 @@
 //! A bounding volume hierarchy: binary, built with the surface area heuristic
-//! ([`build`]), then collapsed into nodes of four children tested together in `f32`
-//! with outward rounding ([`wide`]), traversed nearest child first with a shrinking
-//! distance limit. [`Tree`] is the bare hierarchy whose leaves are ranges of a leaf
-//! order the caller lays its own data out in (meshes keep their triangles so); [`Bvh`]
-//! adds the items' exact boxes, tested before an item is visited, for the top-level
-//! objects.
+//! ([`build`]), with each node holding its children's outward-rounded `f32` boxes in one
+//! cache line ([`node`]), traversed nearest child first with a shrinking distance limit.
+//! [`Tree`] is the bare hierarchy whose leaves are ranges of a leaf order the caller
+//! lays its own data out in (meshes keep their triangles so); [`Bvh`] adds the items'
+//! exact boxes, tested before an item is visited, for the top-level objects.
 
 mod build;
 mod node;
-mod wide;
 
 use self::build::MAX_DEPTH;
-use self::node::Child;
-pub use self::wide::SlabRay;
-use self::wide::{limit32, Wide, WIDTH};
+pub use self::node::SlabRay;
+use self::node::{Child, Node};
 use super::BoxTests;
 use crate::math::{Aabb, Ray};
 use std::ops::Range;
 
-/// Traversal stack entries that cover the trees of ordinary scenes (a million-triangle
-/// mesh needs about forty).
-const SHORT_STACK: usize = 64;
-/// Entries any tree can need: a visit leaves at most `WIDTH - 1` lanes pending, and a
-/// wide node spans at least one level of the binary tree, whose depth the builder bounds.
-const LONG_STACK: usize = (WIDTH - 1) * (MAX_DEPTH + 1);
+/// Entries of the traversal stack: one per level at most, and the builder bounds the
+/// depth, so it never fills.
+const STACK: usize = MAX_DEPTH + 1;
 
 #[derive(Clone, Debug)]
 pub struct Tree {
-    nodes: Vec<Wide>,
+    nodes: Vec<Node>,
     root: Child,
-    /// The most entries the traversal stack holds at once.
-    stack: usize,
     /// The exact union of the items' boxes, tested first.
     bounds: Aabb,
 }
@@ -40,7 +32,6 @@ impl Default for Tree {
         Tree {
             nodes: Vec::new(),
             root: Child::default(),
-            stack: 0,
             bounds: Aabb::EMPTY,
         }
     }
@@ -54,23 +45,11 @@ impl Tree {
             return (Tree::default(), Vec::new());
         }
         let b = build::build(n, bounds_of);
-        let mut tree = Tree {
-            nodes: Vec::new(),
+        let tree = Tree {
+            nodes: b.nodes,
             root: b.root,
-            stack: 0,
             bounds: b.bounds,
         };
-        if !b.root.is_leaf() {
-            let wide = wide::collapse(&b.nodes, b.root);
-            assert!(
-                wide.stack <= LONG_STACK,
-                "BVH stack {} past its bound",
-                wide.stack
-            );
-            tree.nodes = wide.nodes;
-            tree.stack = wide.stack;
-            tree.root = Child { index: 0, count: 0 };
-        }
         (tree, b.order)
     }
 
@@ -81,15 +60,17 @@ impl Tree {
 
     /// Calls `leaf(positions, limit, boxes)` for every leaf whose box the ray `r` (made
     /// from `ray`) meets before `limit`, nearer subtrees first; `leaf` returns the new
-    /// limit (the nearest hit so far), which is also returned.
-    #[inline]
+    /// limit (the nearest hit so far), which is also returned. Kept out of line: inlined
+    /// into `Mesh::intersect`, the node test lost its vector form and the primary-ray
+    /// benchmark took 16% more instructions.
+    #[inline(never)]
     pub fn traverse(
         &self,
         ray: &Ray,
         r: &SlabRay,
-        limit: f64,
+        mut limit: f64,
         boxes: &mut BoxTests,
-        leaf: impl FnMut(Range<usize>, f64, &mut BoxTests) -> f64,
+        mut leaf: impl FnMut(Range<usize>, f64, &mut BoxTests) -> f64,
     ) -> f64 {
         if !self.root.is_leaf() && self.nodes.is_empty() {
             return limit;
@@ -97,49 +78,37 @@ impl Tree {
         if !boxes.hit(&self.bounds, ray, limit) {
             return limit;
         }
-        if self.stack <= SHORT_STACK {
-            self.walk::<SHORT_STACK>(r, limit, boxes, leaf)
-        } else {
-            self.walk::<LONG_STACK>(r, limit, boxes, leaf)
-        }
-    }
-
-    /// [`Tree::traverse`] below the bounds test with a stack of `N` entries. Kept out
-    /// of line: inlined into `Mesh::intersect`, the node test lost its vector form.
-    #[inline(never)]
-    fn walk<const N: usize>(
-        &self,
-        r: &SlabRay,
-        mut limit: f64,
-        boxes: &mut BoxTests,
-        mut leaf: impl FnMut(Range<usize>, f64, &mut BoxTests) -> f64,
-    ) -> f64 {
-        let mut stack = [(Child::default(), 0.0f32); N];
+        let mut stack = [(Child::default(), 0.0f64); STACK];
         let mut top = 0;
         let mut cur = self.root;
-        let mut limit32 = limit32(limit);
         loop {
             if cur.is_leaf() {
                 let first = cur.index as usize;
-                let l = leaf(first..first + cur.count as usize, limit, boxes);
-                if l != limit {
-                    limit = l;
-                    limit32 = self::limit32(l);
-                }
+                limit = leaf(first..first + cur.count as usize, limit, boxes);
             } else {
                 let node = &self.nodes[cur.index as usize];
-                let (t, mask) = node.hit(r, limit32);
-                boxes.tested += u64::from(node.len());
-                boxes.passed += u64::from(mask.count_ones());
-                if mask != 0 {
-                    let lanes = Lanes {
-                        t: &t,
-                        children: &node.children,
-                    };
-                    let (near, pending) = lanes.order(mask, &mut stack[top..]);
-                    top += pending;
-                    cur = near;
-                    continue;
+                let [c0, c1] = node.children;
+                match count_hits(boxes, node.hit(r, limit)) {
+                    [Some(t0), Some(t1)] => {
+                        let (near, far) = if t0 <= t1 {
+                            (c0, (c1, t1))
+                        } else {
+                            (c1, (c0, t0))
+                        };
+                        stack[top] = far;
+                        top += 1;
+                        cur = near;
+                        continue;
+                    }
+                    [Some(_), None] => {
+                        cur = c0;
+                        continue;
+                    }
+                    [None, Some(_)] => {
+                        cur = c1;
+                        continue;
+                    }
+                    [None, None] => {}
                 }
             }
             // Pop the nearest pending subtree the shrunken limit still reaches.
@@ -149,7 +118,7 @@ impl Tree {
                 }
                 top -= 1;
                 let (child, entry) = stack[top];
-                if entry <= limit32 {
+                if entry <= limit {
                     cur = child;
                     break;
                 }
@@ -158,55 +127,15 @@ impl Tree {
     }
 }
 
-/// The lanes of a node the ray entered, with their entry distances.
-struct Lanes<'a> {
-    t: &'a [f32; WIDTH],
-    children: &'a [Child; WIDTH],
-}
-
-impl Lanes<'_> {
-    /// Of the lanes in `mask` (not empty), returns the nearest and pushes the others
-    /// onto `stack` farthest first, returning how many. One and two hits, the common
-    /// cases, skip the sort.
-    #[inline(always)]
-    fn order(&self, mask: u32, stack: &mut [(Child, f32)]) -> (Child, usize) {
-        let lane = |k: u32| (self.children[k as usize], self.t[k as usize]);
-        let mut m = mask;
-        let first = lane(m.trailing_zeros());
-        m &= m - 1;
-        if m == 0 {
-            return (first.0, 0);
+#[inline(always)]
+fn count_hits(boxes: &mut BoxTests, hits: [Option<f64>; 2]) -> [Option<f64>; 2] {
+    boxes.tested += 2;
+    for h in &hits {
+        if h.is_some() {
+            boxes.passed += 1;
         }
-        let second = lane(m.trailing_zeros());
-        m &= m - 1;
-        if m == 0 {
-            let (near, far) = if first.1 <= second.1 {
-                (first, second)
-            } else {
-                (second, first)
-            };
-            stack[0] = far;
-            return (near.0, 1);
-        }
-        let mut hits = [first, second, first, first];
-        if hits[0].1 < hits[1].1 {
-            hits.swap(0, 1);
-        }
-        let mut n = 2;
-        while m != 0 {
-            let hit = lane(m.trailing_zeros());
-            m &= m - 1;
-            let mut j = n;
-            while j > 0 && hits[j - 1].1 < hit.1 {
-                hits[j] = hits[j - 1];
-                j -= 1;
-            }
-            hits[j] = hit;
-            n += 1;
-        }
-        stack[..n - 1].copy_from_slice(&hits[..n - 1]);
-        (hits[n - 1].0, n - 1)
     }
+    hits
 }
 
 /// A [`Tree`] over items with exact boxes, each box tested before its item is visited.

@@ -1,8 +1,9 @@
-//! The builder's binary node: its two children's boxes in `f32`, rounded outward from
-//! the exact `f64` boxes so that the stored box always contains the true one. The
-//! traversal runs on these collapsed into wider nodes ([`super::wide`]).
+//! The BVH's node layout and its box test. A node holds its two children's boxes in
+//! `f32`, rounded outward from the exact `f64` boxes so that the stored box always
+//! contains the true one, and the test runs in `f64` on those (exactly widened) values:
+//! a ray that meets an item's true box always passes every node box above it.
 
-use crate::math::Aabb;
+use crate::math::{Aabb, Ray};
 
 /// A child reference: an inner node (`count == 0`, `index` is the node) or a leaf
 /// (`count` items from position `index` of the leaf order).
@@ -80,7 +81,7 @@ impl Box32 {
 }
 
 /// The largest `f32` not above `x`.
-pub(super) fn down(x: f64) -> f32 {
+fn down(x: f64) -> f32 {
     let f = x as f32;
     if f as f64 > x {
         f.next_down()
@@ -90,7 +91,7 @@ pub(super) fn down(x: f64) -> f32 {
 }
 
 /// The smallest `f32` not below `x`.
-pub(super) fn up(x: f64) -> f32 {
+fn up(x: f64) -> f32 {
     let f = x as f32;
     if (f as f64) < x {
         f.next_up()
@@ -129,18 +130,45 @@ impl Node {
         self
     }
 
-    /// Child `c` and its box.
-    pub fn child(&self, c: usize) -> (Box32, Child) {
-        let side = |s: usize| {
-            let p = &self.planes[s];
-            [p[0][c], p[1][c], p[2][c], 0.0]
-        };
-        (
-            Box32 {
-                b: [side(0), side(1)],
-            },
-            self.children[c],
-        )
+    /// The entry distance of the ray into each child's box before `limit`, `None` for
+    /// a child it misses.
+    #[inline(always)]
+    pub fn hit(&self, r: &SlabRay, limit: f64) -> [Option<f64>; 2] {
+        let mut t0 = [0.0f64; 2];
+        let mut t1 = [limit; 2];
+        for a in 0..3 {
+            let near = &self.planes[r.near[a]][a];
+            let far = &self.planes[1 - r.near[a]][a];
+            for c in 0..2 {
+                let tn = (near[c] as f64 - r.origin[a]) * r.inv_dir[a];
+                let tf = (far[c] as f64 - r.origin[a]) * r.inv_dir[a];
+                // Written so that a NaN (origin on a plane, ray parallel to it: inside
+                // that slab) leaves the bound alone.
+                t0[c] = if tn > t0[c] { tn } else { t0[c] };
+                t1[c] = if tf < t1[c] { tf } else { t1[c] };
+            }
+        }
+        [0, 1].map(|c| (t0[c] <= t1[c]).then_some(t0[c]))
+    }
+}
+
+/// The ray as the box test wants it: which side of each slab it enters by.
+#[derive(Clone, Copy, Debug)]
+pub struct SlabRay {
+    origin: [f64; 3],
+    inv_dir: [f64; 3],
+    /// 0 when the ray enters slab `axis` through its low plane, 1 through its high one.
+    near: [usize; 3],
+}
+
+impl SlabRay {
+    pub fn new(ray: &Ray) -> SlabRay {
+        let inv = ray.inv_dir;
+        SlabRay {
+            origin: ray.origin.to_array(),
+            inv_dir: inv.to_array(),
+            near: [inv.x, inv.y, inv.z].map(|i| usize::from(i.is_sign_negative())),
+        }
     }
 }
 
@@ -159,5 +187,33 @@ mod tests {
         }
         assert_eq!(b.b[1][2], f32::INFINITY);
         assert_eq!(std::mem::size_of::<Node>(), 64);
+    }
+
+    #[test]
+    fn node_test_agrees_with_the_exact_slab_test() {
+        let boxes = [
+            Aabb::new(Vec3::new(0.0, 0.0, 0.0), Vec3::new(1.0, 1.0, 1.0)),
+            Aabb::new(Vec3::new(2.0, 0.0, 0.0), Vec3::new(2.0, 1.0, 1.0)),
+        ];
+        let node = Node::new(
+            [&Box32::outward(&boxes[0]), &Box32::outward(&boxes[1])],
+            [Child::default(); 2],
+        );
+        let rays = [
+            Ray::new(Vec3::new(-1.0, 0.5, 0.5), Vec3::X),
+            Ray::new(Vec3::new(-1.0, 0.0, 0.5), Vec3::X), // along a face plane
+            Ray::new(Vec3::new(3.0, 0.5, 0.5), -Vec3::X),
+            Ray::new(Vec3::new(0.5, 2.0, 0.5), Vec3::new(0.0, -1.0, 0.0)),
+            Ray::new(Vec3::new(0.5, 5.0, 0.5), Vec3::Z),
+        ];
+        for ray in &rays {
+            for limit in [f64::INFINITY, 1.5, 0.2] {
+                let got = node.hit(&SlabRay::new(ray), limit);
+                for c in 0..2 {
+                    let want = boxes[c].span(ray, limit).map(|s| s.0);
+                    assert_eq!(got[c], want, "{ray:?} limit {limit} child {c}");
+                }
+            }
+        }
     }
 }
