@@ -152,6 +152,20 @@ impl Leaf {
         local: &mut LocalHits,
         out: &mut Vec<Hit<'w>>,
     ) {
+        let scale = self.intersect_local(ray, stats, local);
+        for i in 0..local.len {
+            let (t, n) = (local.t[i] / scale, local.n[i]);
+            let hit = self.world_hit(ray, t, n, local.material[i], local.uv[i]);
+            if self.clip.iter().all(|c| c.inside(hit.point)) {
+                out.push(hit);
+            }
+        }
+    }
+
+    /// Intersects the primitive with `ray` in object space into `local` (empty on
+    /// entry) and counts the test; returns the object-space length of one world unit,
+    /// which divides the distances `local` holds.
+    fn intersect_local(&self, ray: &Ray, stats: &mut Stats, local: &mut LocalHits) -> f64 {
         let scale = match &self.transform {
             Some(t) => {
                 let (oray, len) = ray.to_object(t);
@@ -165,13 +179,7 @@ impl Leaf {
             }
         };
         stats.count_test(self.geom.kind(), local.len > 0);
-        for i in 0..local.len {
-            let (t, n) = (local.t[i] / scale, local.n[i]);
-            let hit = self.world_hit(ray, t, n, local.material[i], local.uv[i]);
-            if self.clip.iter().all(|c| c.inside(hit.point)) {
-                out.push(hit);
-            }
-        }
+        scale
     }
 
     /// The hit at world distance `t` with object-space normal `n`, local material and
@@ -233,20 +241,7 @@ impl Leaf {
             return Some(None);
         }
         Some(with_local_hits(|local| {
-            // As `collect`: distances come back in object units.
-            let scale = match &self.transform {
-                Some(t) => {
-                    let (oray, len) = ray.to_object(t);
-                    local.per_world = len;
-                    self.geom.intersect(&oray, local);
-                    len
-                }
-                None => {
-                    self.geom.intersect(ray, local);
-                    1.0
-                }
-            };
-            stats.count_test(self.geom.kind(), local.len > 0);
+            let scale = self.intersect_local(ray, stats, local);
             let mut best: Option<(usize, f64)> = None;
             for i in 0..local.len {
                 let t = local.t[i] / scale;
