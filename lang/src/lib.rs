@@ -74,6 +74,9 @@ pub struct ParseOptions {
     /// `library_paths` (not the current directory) and must lie inside one of them, and
     /// `#fopen` / `#write` are refused.
     pub sandboxed: bool,
+    /// Reads every numeric expression from its tokens each time, never replaying the
+    /// record of an earlier reading (the output is the same; this is for checking that).
+    pub read_expressions_each_time: bool,
 }
 
 /// The result of parsing one scene: the scene when parsing succeeded, every diagnostic

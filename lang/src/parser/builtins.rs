@@ -2,18 +2,76 @@
 //! String functions live in `strings`; this module handles the ones returning numbers.
 
 use super::expr::Num;
+use super::replay::Op;
 use super::{PResult, Parser, Value};
 use crate::function::c_int;
 use crate::lexer::TokenKind;
 use crate::math::{Transform, Vec3};
 use crate::source::Span;
 
-fn vec3(n: Num) -> Vec3 {
+pub(crate) fn vec3(n: Num) -> Vec3 {
     let n = n.promote(3);
     Vec3::new(n.c[0], n.c[1], n.c[2])
 }
 fn num3(v: Vec3) -> Num {
     Num::from_slice(&v.to_array())
+}
+
+/// `sqrt(a)`, or `None` for a negative `a` (an error); a NaN goes through.
+pub(crate) fn checked_sqrt(a: f64) -> Option<f64> {
+    (a >= 0.0 || a.is_nan()).then(|| a.sqrt())
+}
+
+/// `pow(a, b)`, or `None` for `pow(0, 0)` (an error).
+pub(crate) fn checked_pow(a: f64, b: f64) -> Option<f64> {
+    (a != 0.0 || b != 0.0).then(|| a.powf(b))
+}
+
+/// Whether a call of built-in `kw` can be recorded on a tape: its value depends only on
+/// its numeric arguments, and reading it carries out nothing.
+fn replayable(kw: &str) -> bool {
+    matches!(
+        kw,
+        "pi" | "true" | "yes" | "on" | "false" | "no" | "off" | "x" | "y" | "z" | "u" | "v" | "t"
+    ) || unary_function(kw).is_some()
+        || matches!(
+            kw,
+            "sqrt"
+                | "pow"
+                | "mod"
+                | "min"
+                | "max"
+                | "vlength"
+                | "vdot"
+                | "bitwise_and"
+                | "bitwise_or"
+                | "bitwise_xor"
+        )
+}
+
+/// The float functions of one float argument that cannot fail.
+fn unary_function(kw: &str) -> Option<fn(f64) -> f64> {
+    Some(match kw {
+        "abs" => f64::abs,
+        "atan" => f64::atan,
+        "cos" => f64::cos,
+        "sin" => f64::sin,
+        "tan" => f64::tan,
+        "cosh" => f64::cosh,
+        "sinh" => f64::sinh,
+        "tanh" => f64::tanh,
+        "acosh" => f64::acosh,
+        "asinh" => f64::asinh,
+        "atanh" => f64::atanh,
+        "ceil" => f64::ceil,
+        "floor" => f64::floor,
+        "int" => |v| c_int(v) as f64,
+        "exp" => f64::exp,
+        "sqr" => |v| v * v,
+        "radians" => f64::to_radians,
+        "degrees" => f64::to_degrees,
+        _ => return None,
+    })
 }
 
 /// Days since 2000-01-01 00:00 UTC (POV-Ray's `now`).
@@ -35,6 +93,9 @@ impl Parser {
     /// A built-in constant or numeric function named by keyword `kw` (the keyword is still
     /// the next token); `None` when `kw` is neither.
     pub(crate) fn builtin_numeric(&mut self, kw: &str) -> PResult<Option<Num>> {
+        if !replayable(kw) {
+            self.tape_poison();
+        }
         let constant = match kw {
             "pi" => Some(Num::float(std::f64::consts::PI)),
             "true" | "yes" | "on" => Some(Num::float(1.0)),
@@ -51,8 +112,9 @@ impl Parser {
             "now" => Some(Num::float(days_since_2000())),
             _ => None,
         };
-        if constant.is_some() {
+        if let Some(c) = constant {
             self.next()?;
+            self.tape_op(Op::Const(c));
             return Ok(constant);
         }
         let span = self.peek()?.span;
@@ -88,7 +150,7 @@ impl Parser {
         Ok(out)
     }
     /// `(a, b, …)` with at least `min` float arguments, folded with `f`.
-    fn fold_floats(&mut self, min: usize, f: impl Fn(f64, f64) -> f64) -> PResult<f64> {
+    fn fold_floats(&mut self, min: usize, f: fn(f64, f64) -> f64) -> PResult<f64> {
         self.next()?;
         self.expect_punct("(")?;
         let mut acc = self.float_arg()?;
@@ -101,6 +163,7 @@ impl Parser {
         if n < min {
             return Err(self.error(format!("Expected at least {min} arguments."), close));
         }
+        self.tape_op(Op::Fold(f, n));
         Ok(acc)
     }
     fn string_arg(&mut self) -> PResult<String> {
@@ -116,29 +179,9 @@ impl Parser {
     }
 
     fn float_function(&mut self, kw: &str, span: Span) -> PResult<Option<f64>> {
-        let unary: Option<fn(f64) -> f64> = match kw {
-            "abs" => Some(f64::abs),
-            "atan" => Some(f64::atan),
-            "cos" => Some(f64::cos),
-            "sin" => Some(f64::sin),
-            "tan" => Some(f64::tan),
-            "cosh" => Some(f64::cosh),
-            "sinh" => Some(f64::sinh),
-            "tanh" => Some(f64::tanh),
-            "acosh" => Some(f64::acosh),
-            "asinh" => Some(f64::asinh),
-            "atanh" => Some(f64::atanh),
-            "ceil" => Some(f64::ceil),
-            "floor" => Some(f64::floor),
-            "int" => Some(|v| c_int(v) as f64),
-            "exp" => Some(f64::exp),
-            "sqr" => Some(|v| v * v),
-            "radians" => Some(f64::to_radians),
-            "degrees" => Some(f64::to_degrees),
-            _ => None,
-        };
-        if let Some(f) = unary {
+        if let Some(f) = unary_function(kw) {
             let [a] = self.floats()?;
+            self.tape_op(Op::Unary(f));
             return Ok(Some(f(a)));
         }
         let v = match kw {
@@ -166,10 +209,11 @@ impl Parser {
             }
             "sqrt" => {
                 let [a] = self.floats()?;
-                if a < 0.0 {
+                let Some(v) = checked_sqrt(a) else {
                     return Err(self.domain_error(&format!("sqrt of negative number {a:.6}"), span));
-                }
-                a.sqrt()
+                };
+                self.tape_op(Op::Sqrt);
+                v
             }
             "ln" | "log" => {
                 let [a] = self.floats()?;
@@ -185,10 +229,11 @@ impl Parser {
             }
             "pow" => {
                 let [a, b] = self.floats()?;
-                if a == 0.0 && b == 0.0 {
+                let Some(v) = checked_pow(a, b) else {
                     return Err(self.domain_error("Domain error in pow: 0 to the power 0.", span));
-                }
-                a.powf(b)
+                };
+                self.tape_op(Op::Pow);
+                v
             }
             "div" => {
                 let [a, b] = self.floats()?;
@@ -199,6 +244,7 @@ impl Parser {
             }
             "mod" => {
                 let [a, b] = self.floats()?;
+                self.tape_op(Op::Mod);
                 a % b
             }
             "min" => self.fold_floats(1, f64::min)?,
@@ -268,13 +314,14 @@ impl Parser {
         self.next()?;
         self.expect_punct("(")?;
         let a = self.vector_arg()?;
-        let v = if kw == "vdot" {
+        let (v, op) = if kw == "vdot" {
             self.expect_punct(",")?;
-            a.dot(self.vector_arg()?)
+            (a.dot(self.vector_arg()?), Op::VDot)
         } else {
-            a.length()
+            (a.length(), Op::VLength)
         };
         self.expect_punct(")")?;
+        self.tape_op(op);
         Ok(v)
     }
 

@@ -3,6 +3,7 @@
 //! arithmetic levels; parentheses, function arguments and conditions parse the full grammar.
 
 use super::flow::EPSILON;
+use super::replay::{Mode, Op};
 use super::{PResult, Parser, Value};
 use crate::ast::Colour;
 use crate::lexer::TokenKind;
@@ -78,20 +79,107 @@ impl Num {
         c[..self.n].iter_mut().for_each(|x| *x = f(*x));
         Num { n: self.n, c }
     }
-    fn truth(b: bool) -> Num {
+    pub fn truth(b: bool) -> Num {
         Num::float(if b { 1.0 } else { 0.0 })
+    }
+    pub fn negate(self) -> Num {
+        self.map(|v| -v)
+    }
+    /// `.gray`: the grey of the colour the value promotes to.
+    pub fn gray(self) -> Num {
+        let c = self.promote(5).c;
+        Num::float(Colour::rgb(c[0], c[1], c[2]).grey())
+    }
+    /// A vector literal of `n` terms.
+    pub fn vector(terms: impl Iterator<Item = f64>, n: usize) -> Num {
+        let mut c = [0.0; 5];
+        c.iter_mut().zip(terms).for_each(|(o, t)| *o = t);
+        Num { n, c }
     }
 }
 
-/// `a OP b` given `d = a - b`, with POV-Ray's tolerance on the inclusive operators.
-fn compare(op: &str, d: f64) -> bool {
-    match op {
-        "<" => d < 0.0,
-        "<=" => d <= EPSILON,
-        "=" => d.abs() <= EPSILON,
-        "!=" => d.abs() > EPSILON,
-        ">=" => d >= -EPSILON,
-        _ => d > 0.0,
+/// A binary operator.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum BinOp {
+    Mul,
+    Div,
+    Add,
+    Sub,
+    And,
+    Or,
+    Less,
+    LessEq,
+    Equal,
+    NotEqual,
+    GreaterEq,
+    Greater,
+}
+
+impl BinOp {
+    /// The operator a punctuation token spells, with its level.
+    fn from_punct(p: &str) -> Option<(BinOp, Level)> {
+        Some(match p {
+            "*" => (BinOp::Mul, Level::Multiplicative),
+            "/" => (BinOp::Div, Level::Multiplicative),
+            "+" => (BinOp::Add, Level::Additive),
+            "-" => (BinOp::Sub, Level::Additive),
+            "<" => (BinOp::Less, Level::Compare),
+            "<=" => (BinOp::LessEq, Level::Compare),
+            "=" => (BinOp::Equal, Level::Compare),
+            "!=" => (BinOp::NotEqual, Level::Compare),
+            ">=" => (BinOp::GreaterEq, Level::Compare),
+            ">" => (BinOp::Greater, Level::Compare),
+            "&" => (BinOp::And, Level::Logical),
+            "|" => (BinOp::Or, Level::Logical),
+            _ => return None,
+        })
+    }
+
+    /// Whether `l / r` divides some term by zero (POV-Ray warns).
+    pub fn divides_by_zero(self, l: &Num, r: &Num) -> bool {
+        if self != BinOp::Div {
+            return false;
+        }
+        let n = l.n.max(r.n);
+        r.promote(n).c[..n].contains(&0.0)
+    }
+
+    /// `l op r`.
+    pub fn apply(self, l: Num, r: Num) -> Num {
+        if l.n == 1 && r.n == 1 {
+            let (a, b) = (l.c[0], r.c[0]);
+            // The common case, as `zip` would compute it.
+            match self {
+                BinOp::Mul => return Num::float(a * b),
+                BinOp::Add => return Num::float(a + b),
+                BinOp::Sub => return Num::float(a - b),
+                BinOp::Div if b != 0.0 => return Num::float(a / b),
+                _ => {}
+            }
+        }
+        match self {
+            BinOp::Mul => l.zip(r, |a, b| a * b),
+            // POV-Ray answers any division by exactly zero with +HUGE_VAL, whatever the
+            // sign of the dividend (`-1/0` and `0/0` print `inf`).
+            BinOp::Div => l.zip(r, |a, b| if b == 0.0 { f64::INFINITY } else { a / b }),
+            BinOp::Add => l.zip(r, |a, b| a + b),
+            BinOp::Sub => l.zip(r, |a, b| a - b),
+            BinOp::And => Num::truth(truthy(l.c[0]) && truthy(r.c[0])),
+            BinOp::Or => Num::truth(truthy(l.c[0]) || truthy(r.c[0])),
+            cmp => Num::truth(cmp.compare(l.c[0] - r.c[0])),
+        }
+    }
+
+    /// `a OP b` given `d = a - b`, with POV-Ray's tolerance on the inclusive operators.
+    fn compare(self, d: f64) -> bool {
+        match self {
+            BinOp::Less => d < 0.0,
+            BinOp::LessEq => d <= EPSILON,
+            BinOp::Equal => d.abs() <= EPSILON,
+            BinOp::NotEqual => d.abs() > EPSILON,
+            BinOp::GreaterEq => d >= -EPSILON,
+            _ => d > 0.0,
+        }
     }
 }
 
@@ -141,6 +229,10 @@ impl Parser {
 
     /// Levels 1–8: `c ? a : b`, `& |`, comparisons, arithmetic.
     pub(crate) fn parse_full_numeric(&mut self) -> PResult<Num> {
+        self.replayed(Mode::Full, Parser::read_full_numeric)
+    }
+
+    fn read_full_numeric(&mut self) -> PResult<Num> {
         self.nest(|p| {
             let c = p.parse_binary(Level::Logical)?;
             if !p.eat_punct("?")? {
@@ -149,13 +241,14 @@ impl Parser {
             let a = p.parse_full_numeric()?;
             p.expect_punct(":")?;
             let b = p.parse_full_numeric()?;
+            p.tape_op(Op::Select);
             Ok(if truthy(c.c[0]) { a } else { b })
         })
     }
 
     /// Levels 4–8: what an ordinary float or vector slot accepts.
     pub(crate) fn parse_numeric(&mut self) -> PResult<Num> {
-        self.parse_binary(Level::Additive)
+        self.replayed(Mode::Arithmetic, |p| p.parse_binary(Level::Additive))
     }
 
     /// The binary operators binding at least as tightly as `min`, by precedence climbing:
@@ -181,7 +274,11 @@ impl Parser {
                 Some(next) => self.parse_binary(next)?,
                 None => self.parse_unary()?,
             };
-            l = self.apply(op, l, r, at);
+            if op.divides_by_zero(&l, &r) {
+                self.warn("Divide by zero.", at);
+            }
+            l = op.apply(l, r);
+            self.tape_op(Op::Binary(op));
             // The right operand took every tighter operator it could; one it left (after
             // a string comparison) ends this level too.
             ceiling = level;
@@ -189,56 +286,32 @@ impl Parser {
     }
 
     /// The binary operator that is the next token, with its level.
-    fn peek_operator(&mut self) -> PResult<Option<(&'static str, Level)>> {
+    fn peek_operator(&mut self) -> PResult<Option<(BinOp, Level)>> {
         let TokenKind::Punct(op) = self.peek()?.kind else {
             return Ok(None);
         };
-        let level = match op {
-            "*" | "/" => Level::Multiplicative,
-            "+" | "-" => Level::Additive,
-            "<" | "<=" | "=" | "!=" | ">=" | ">" => Level::Compare,
-            "&" | "|" => Level::Logical,
-            _ => return Ok(None),
-        };
-        Ok(Some((op, level)))
-    }
-
-    /// `l op r`; `at` is the operator's span (for the divide-by-zero warning).
-    fn apply(&mut self, op: &str, l: Num, r: Num, at: crate::source::Span) -> Num {
-        match op {
-            "*" => l.zip(r, |a, b| a * b),
-            "/" => {
-                let n = l.n.max(r.n);
-                if r.promote(n).c[..n].contains(&0.0) {
-                    self.warn("Divide by zero.", at);
-                }
-                // POV-Ray answers any division by exactly zero with +HUGE_VAL, whatever the
-                // sign of the dividend (`-1/0` and `0/0` print `inf`).
-                l.zip(r, |a, b| if b == 0.0 { f64::INFINITY } else { a / b })
-            }
-            "+" => l.zip(r, |a, b| a + b),
-            "-" => l.zip(r, |a, b| a - b),
-            "&" => Num::truth(truthy(l.c[0]) && truthy(r.c[0])),
-            "|" => Num::truth(truthy(l.c[0]) || truthy(r.c[0])),
-            _ => Num::truth(compare(op, l.c[0] - r.c[0])),
-        }
+        Ok(BinOp::from_punct(op))
     }
 
     fn parse_string_compare(&mut self) -> PResult<Num> {
+        self.tape_poison();
         let a = self.parse_string()?;
         let Some(op @ ("<" | "<=" | "=" | "!=" | ">=" | ">")) = self.peek_punct()? else {
             return Err(self.unexpected("comparison operator after string"));
         };
         self.next()?;
         let b = self.parse_string()?;
-        Ok(Num::truth(compare(op, a.cmp(&b) as i32 as f64)))
+        let (op, _) = BinOp::from_punct(op).expect("a comparison operator");
+        Ok(Num::truth(op.compare(a.cmp(&b) as i32 as f64)))
     }
 
     fn parse_unary(&mut self) -> PResult<Num> {
         match self.peek_punct()? {
             Some("-") => {
                 self.next()?;
-                Ok(self.nest(Parser::parse_unary)?.map(|v| -v))
+                let v = self.nest(Parser::parse_unary)?;
+                self.tape_op(Op::Neg);
+                Ok(v.negate())
             }
             Some("+") => {
                 self.next()?;
@@ -247,6 +320,7 @@ impl Parser {
             Some("!") => {
                 self.next()?;
                 let v = self.nest(Parser::parse_unary)?;
+                self.tape_op(Op::Not);
                 Ok(Num::truth(!truthy(v.c[0])))
             }
             _ => self.parse_postfix(),
@@ -265,8 +339,8 @@ impl Parser {
                 TokenKind::Keyword("t" | "filter") => 3,
                 TokenKind::Keyword("transmit") => 4,
                 TokenKind::Keyword("gray") => {
-                    let c = v.promote(5).c;
-                    v = Num::float(Colour::rgb(c[0], c[1], c[2]).grey());
+                    v = v.gray();
+                    self.tape_op(Op::Gray);
                     continue;
                 }
                 _ => {
@@ -279,6 +353,7 @@ impl Parser {
                 return Err(self.error("Bad operands for period operator.", dot));
             }
             v = Num::float(v.c[i]);
+            self.tape_op(Op::Component(i));
         }
         Ok(v)
     }
@@ -287,6 +362,7 @@ impl Parser {
         match self.peek()?.kind {
             TokenKind::Float(v) => {
                 self.next()?;
+                self.tape_op(Op::Const(Num::float(v)));
                 Ok(Num::float(v))
             }
             TokenKind::Punct("(") => {
@@ -328,6 +404,7 @@ impl Parser {
         if n < 2 {
             return Err(self.error("A vector needs at least 2 components.", open));
         }
+        self.tape_op(Op::Vector(n));
         Ok(Num { n, c })
     }
 
@@ -338,9 +415,14 @@ impl Parser {
             unreachable!()
         };
         if let Some(n) = self.symbols.numeric(name) {
+            if self.recording.is_some() {
+                let name = name.clone();
+                self.tape_op(Op::Load(name));
+            }
             self.next()?;
             return Ok(n);
         }
+        self.tape_poison();
         let TokenKind::Ident(name) = self.peek()?.kind.clone() else {
             unreachable!()
         };

@@ -31,6 +31,7 @@ mod funcparse;
 mod include;
 mod macros;
 mod objects;
+mod replay;
 mod spline;
 mod stream;
 mod strings;
@@ -91,6 +92,13 @@ pub struct Parser {
     pub(crate) files: std::collections::HashMap<std::rc::Rc<str>, fileio::OpenFile>,
     /// Identifiers declared `deprecated`, by name.
     pub(crate) deprecated: std::collections::HashMap<std::rc::Rc<str>, declare::Deprecation>,
+    /// The expression being recorded for replay, if any.
+    pub(crate) recording: Option<replay::Recording>,
+    /// Recorded expressions, replayed when their tokens come round again.
+    pub(crate) tapes: replay::Tapes,
+    /// Whether expressions met again in a loop or macro body are replayed from a record
+    /// of their first reading.
+    pub(crate) replay: bool,
 }
 
 impl Parser {
@@ -101,6 +109,7 @@ impl Parser {
         let id = sources.add(main);
         let stream = Stream::new(sources, id, opts.parse_timeout);
         let version_set = opts.initial_version.is_some();
+        let replay = !opts.read_expressions_each_time;
         let mut p = Parser {
             stream,
             version: opts.initial_version.unwrap_or(3.7),
@@ -122,6 +131,9 @@ impl Parser {
             nesting: 0,
             files: Default::default(),
             deprecated: Default::default(),
+            recording: None,
+            tapes: Default::default(),
+            replay,
         };
         p.predeclare(&name);
         p
@@ -208,6 +220,7 @@ impl Parser {
             None => self.fill()?,
         };
         self.stream.last_span = t.span;
+        self.tape_took();
         Ok(t)
     }
     /// The span of the token `next` returned last (for "ends here" spans and warnings).
@@ -419,6 +432,8 @@ impl Parser {
         self.record(Diagnostic::possible_error(message, Some(span)));
     }
     fn record(&mut self, mut d: Diagnostic) {
+        // A replay would not warn again.
+        self.tape_poison();
         if self.warned.insert((d.message.clone(), d.span)) {
             d.chain = self.stream.chain();
             self.diagnostics.push(d);

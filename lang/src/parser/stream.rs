@@ -69,6 +69,9 @@ pub struct Stream {
     /// A position of the top frame that must stay available though no open block holds
     /// it yet (a `#while` condition being read).
     pub(crate) hold: Option<usize>,
+    /// Directives and macro calls started and frames left so far: while it stands
+    /// still, the tokens read come one after another from one frame (see `replay`).
+    pub(crate) events: u64,
 }
 
 impl Stream {
@@ -86,6 +89,7 @@ impl Stream {
             ticks: 0,
             cache: HashMap::new(),
             hold: None,
+            events: 0,
         };
         let body = s.body(main);
         s.push_file(body, None);
@@ -193,6 +197,31 @@ impl Stream {
         f.tokens.ensure(i, None, &self.sources);
         f.sync_end();
         f.tokens.get(i).filter(|_| i < f.end)
+    }
+
+    /// Whether the top frame's tokens may well be read again: a macro body, a loop body
+    /// or a `#while` condition in a fully lexed body.
+    pub(crate) fn revisits(&self) -> bool {
+        let Some(f) = self.frames.last() else {
+            return false;
+        };
+        matches!(f.tokens, Body::Shared(_))
+            && (matches!(f.kind, FrameKind::Macro)
+                || self.hold.is_some()
+                || f.conds.iter().any(|c| c.resume_pos().is_some()))
+    }
+
+    /// The index in the top frame of the token just taken from it, if it has span `span`.
+    pub(crate) fn top_index_of(&self, span: Span) -> Option<usize> {
+        let f = self.frames.last()?;
+        let i = f.pos.checked_sub(1)?;
+        (f.tokens.get(i)?.span == span).then_some(i)
+    }
+
+    /// The span of the top frame's token `i`, if the frame reaches that far.
+    pub(crate) fn top_span(&self, i: usize) -> Option<Span> {
+        let f = self.frames.last()?;
+        f.tokens.get(i).filter(|_| i < f.end).map(|t| t.span)
     }
 
     /// Nested include files currently open (the main file not counted).
@@ -303,6 +332,7 @@ impl Parser {
             if let Some(t) = self.stream.take_raw() {
                 return Ok(t);
             }
+            self.stream.events += 1;
             if let Some(eof) = self.end_frame()? {
                 return Ok(eof);
             }
@@ -357,9 +387,9 @@ impl Parser {
             }
             let t = self.raw()?;
             match &t.kind {
-                TokenKind::Punct("#") => self.directive(t.span)?,
+                TokenKind::Punct("#") => self.outside_recording(|p| p.directive(t.span))?,
                 TokenKind::Ident(name) => match self.symbols.macro_named(name) {
-                    Some(m) => self.invoke_macro(m, t.span)?,
+                    Some(m) => self.outside_recording(|p| p.invoke_macro(m, t.span))?,
                     None => {
                         if !self.deprecated.is_empty() {
                             self.note_use(name, t.span);

@@ -281,11 +281,25 @@ impl Symbols {
         self.changed(&name);
         let limit = (depth + 1).min(self.tables.len());
         // The common case, an entry that is not a reference, in one lookup per table.
+        let innermost = limit == self.tables.len();
         for t in self.tables[..limit].iter_mut().rev() {
             match t.get_mut(&*name) {
                 Some(Entry::Ref { .. }) => break,
                 Some(e) => {
                     *e = entry;
+                    // Seen from the innermost table this is the entry lookups find, so
+                    // its new class can go straight into the cache (a loop reads the
+                    // name again right away).
+                    if innermost {
+                        if let Entry::Value(v) = e {
+                            let class = Num::from_value(v).map_or(Class::Other, Class::Numeric);
+                            self.cache.get_mut()[slot(&name)] = Cached {
+                                generation: self.generation,
+                                key: Some(name.clone()),
+                                class,
+                            };
+                        }
+                    }
                     return;
                 }
                 None => {}
