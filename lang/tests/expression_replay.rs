@@ -234,3 +234,27 @@ fn scene_items_in_loops_match() {
     );
     same_both_ways(&src);
 }
+
+#[test]
+fn declarations_that_change_meaning_match() {
+    // The declared name becomes a function: redeclaring it is an error.
+    let function = "#declare F = 1; #for (I, 1, 3) #declare F = I * 2; \
+                    #if (I = 2) #undef F #declare F = function { x } #end #end";
+    assert!(parse(function, false).scene.is_none());
+    same_both_ways(function);
+    // The value becomes an object, then a number again.
+    let object = format!(
+        "{SCENE} #declare A = 1; #for (I, 1, 4) #declare B = A; \
+         #if (I = 2) #declare A = sphere {{ 0, 1 }} #end #if (I = 3) #declare A = 5; #end \
+         #end #debug str(B, 0, 1) object {{ sphere {{ 0, B }} }}"
+    );
+    assert_eq!(same_both_ways(&object), "5.0");
+    // Before 3.5 the semicolon is optional.
+    let version = "#for (I, 1, 4) #declare X = I * 2; #debug str(X, 0, 0) \
+                   #if (I = 2) #version 3.1; #end #end";
+    assert_eq!(same_both_ways(version), "2468");
+    // Locals in a macro called from a loop, and a local that shadows a global.
+    let locals = "#declare S = 0; #macro M(A) #local T = A * 2; #local S = T + 1; S #end \
+                  #for (I, 1, 5) #declare S = S + M(I); #end #debug str(S, 0, 0)";
+    same_both_ways(locals);
+}

@@ -32,6 +32,7 @@ mod include;
 mod macros;
 mod objects;
 mod replay;
+mod replay_declare;
 mod spline;
 mod stream;
 mod strings;

@@ -18,6 +18,7 @@ use super::symbols::Symbols;
 use super::{PResult, Parser};
 use crate::lexer::fxhash::FxHashMap;
 use crate::lexer::TokenKind;
+use crate::source::Span;
 use std::rc::Rc;
 
 /// One step of a tape; each pushes one value after popping its operands.
@@ -81,14 +82,15 @@ pub(crate) struct Recording {
     last: Option<(u64, usize)>,
 }
 
+/// The deepest value stack a tape may need (deeper expressions are read each time).
+const MAX_DEPTH: usize = 8;
+
 /// A finished tape: its ops and how many tokens the expression spans.
 pub(crate) struct Tape {
     ops: Box<[Op]>,
-    tokens: usize,
+    pub tokens: usize,
     /// The punctuation the reading stopped at, if it stopped at one.
     stop: Option<&'static str>,
-    /// The deepest the value stack gets.
-    depth: usize,
 }
 
 /// The tapes of a parse, by the first token's file and offset and the entry point;
@@ -96,7 +98,16 @@ pub(crate) struct Tape {
 #[derive(Default)]
 pub(crate) struct Tapes {
     map: FxHashMap<(u32, u32, Mode), Option<Rc<Tape>>>,
-    stack: Vec<Num>,
+    /// Recorded declarations, by the directive keyword's file and offset.
+    pub declarations: FxHashMap<(u32, u32), Option<Rc<super::replay_declare::Declaration>>>,
+}
+
+impl Tapes {
+    /// The tape of the expression read by `parse_numeric` from the token at `first`.
+    pub fn arithmetic(&self, first: Span) -> Option<Rc<Tape>> {
+        let key = (first.file.0, first.start, Mode::Arithmetic);
+        self.map.get(&key)?.clone()
+    }
 }
 
 impl Recording {
@@ -121,14 +132,13 @@ impl Recording {
             len = len.checked_sub(op.arity())? + 1;
             depth = depth.max(len);
         }
-        (len == 1).then(|| Tape {
+        (len == 1 && depth <= MAX_DEPTH).then(|| Tape {
             ops: self.ops.into_boxed_slice(),
             tokens: end - first,
             stop: match stop {
                 TokenKind::Punct(p) => Some(p),
                 _ => None,
             },
-            depth,
         })
     }
 }
@@ -137,41 +147,39 @@ impl Tape {
     /// Runs the tape with the identifiers' current values; `None` when the ordinary read
     /// has to decide (an identifier that is no longer a number, a wrong-sized operand,
     /// an operation that warns or fails).
-    fn run(&self, symbols: &Symbols, stack: &mut Vec<Num>) -> Option<Num> {
-        stack.clear();
-        stack.reserve(self.depth);
+    pub fn run(&self, symbols: &Symbols) -> Option<Num> {
+        let mut stack = [Num::float(0.0); MAX_DEPTH];
+        let mut len = 0;
         for op in self.ops.iter() {
+            // `finish` checked that the ops never pop more than was pushed, nor push
+            // more than MAX_DEPTH.
             let v = match op {
                 Op::Const(v) => *v,
                 Op::Load(name) => symbols.numeric(name)?,
-                Op::Neg => stack.pop()?.negate(),
-                Op::Not => Num::truth(!truthy(stack.pop()?.c[0])),
+                Op::Neg => stack[len - 1].negate(),
+                Op::Not => Num::truth(!truthy(stack[len - 1].c[0])),
                 Op::Binary(b) => {
-                    let r = stack.pop()?;
-                    let l = stack.pop()?;
-                    if b.divides_by_zero(&l, &r) {
+                    let (l, r) = (&stack[len - 2], &stack[len - 1]);
+                    if b.divides_by_zero(l, r) {
                         return None;
                     }
-                    b.apply(l, r)
+                    b.apply(*l, *r)
                 }
                 Op::Component(i) => {
-                    let v = stack.pop()?;
+                    let v = &stack[len - 1];
                     Num::float(*v.c[..v.n].get(*i)?)
                 }
-                Op::Gray => stack.pop()?.gray(),
-                Op::Unary(f) => Num::float(f(float(stack.pop()?)?)),
-                Op::Sqrt => Num::float(checked_sqrt(float(stack.pop()?)?)?),
-                Op::VLength => Num::float(vec3(stack.pop()?).length()),
-                _ => {
-                    let args = stack.len().checked_sub(op.arity())?;
-                    let v = apply_many(op, &stack[args..])?;
-                    stack.truncate(args);
-                    v
-                }
+                Op::Gray => stack[len - 1].gray(),
+                Op::Unary(f) => Num::float(f(float(stack[len - 1])?)),
+                Op::Sqrt => Num::float(checked_sqrt(float(stack[len - 1])?)?),
+                Op::VLength => Num::float(vec3(stack[len - 1]).length()),
+                _ => apply_many(op, &stack[len - op.arity()..len])?,
             };
-            stack.push(v);
+            len -= op.arity();
+            stack[len] = v;
+            len += 1;
         }
-        stack.pop()
+        Some(stack[0])
     }
 }
 
@@ -296,7 +304,7 @@ impl Parser {
     /// `at` of the top frame, and leaves the stream where reading it would have.
     fn run_tape(&mut self, tape: &Tape, at: usize) -> PResult<Option<Num>> {
         let last = at + tape.tokens - 1;
-        let Some(last_span) = self.stream.top_span(last) else {
+        let Some(last_span) = self.stream.top_lexed(last).map(|t| t.span) else {
             return Ok(None);
         };
         let peeked = self.stream.peeked.take();
@@ -306,7 +314,7 @@ impl Parser {
             self.stream.peeked = peeked;
             return Ok(None);
         }
-        let Some(v) = tape.run(&self.symbols, &mut self.tapes.stack) else {
+        let Some(v) = tape.run(&self.symbols) else {
             self.stream.top().pos = at + 1;
             self.stream.peeked = peeked;
             return Ok(None);

@@ -218,10 +218,10 @@ impl Stream {
         (f.tokens.get(i)?.span == span).then_some(i)
     }
 
-    /// The span of the top frame's token `i`, if the frame reaches that far.
-    pub(crate) fn top_span(&self, i: usize) -> Option<Span> {
+    /// The top frame's token `i`, if the frame reaches that far and it is lexed.
+    pub(crate) fn top_lexed(&self, i: usize) -> Option<&Token> {
         let f = self.frames.last()?;
-        f.tokens.get(i).filter(|_| i < f.end).map(|t| t.span)
+        f.tokens.get(i).filter(|_| i < f.end)
     }
 
     /// Nested include files currently open (the main file not counted).
