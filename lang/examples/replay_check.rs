@@ -2,7 +2,11 @@
 //! expression from its tokens, and reports any scene where the two differ in what they
 //! print, warn, fail or build (a check on `parser::replay` over a whole corpus).
 //!
-//! `cargo run -p povrs-lang --release --example replay_check -- [-L DIR]... SCENE.pov...`
+//! With `--dump DIR` it also writes what each scene gave (replaying) to `DIR/NAME.txt`,
+//! so that two builds of the interpreter can be compared scene by scene.
+//!
+//! `cargo run -p povrs-lang --release --example replay_check -- [-L DIR]... [--dump DIR]
+//! SCENE.pov...`
 
 use std::path::PathBuf;
 
@@ -24,9 +28,11 @@ fn main() {
     let mut args = std::env::args().skip(1);
     let mut library_paths = Vec::new();
     let mut scenes = Vec::new();
+    let mut dump = None;
     while let Some(a) = args.next() {
         match a.as_str() {
             "-L" => library_paths.extend(args.next().map(PathBuf::from)),
+            "--dump" => dump = args.next().map(PathBuf::from),
             _ => scenes.push(PathBuf::from(a)),
         }
     }
@@ -42,6 +48,12 @@ fn main() {
             observed(&lang::parse_file(scene, &opts))
         };
         let (replayed, read) = (parse(false), parse(true));
+        if let (Some(dir), Some(name)) = (&dump, scene.file_name()) {
+            let path = dir.join(name).with_extension("txt");
+            if let Err(e) = std::fs::write(&path, &replayed) {
+                eprintln!("{}: {e}", path.display());
+            }
+        }
         if replayed != read {
             differ += 1;
             println!("DIFFERS: {}", scene.display());

@@ -49,7 +49,7 @@ pub enum Class {
 }
 
 /// Slots of the class cache (a power of two).
-const CACHE_SLOTS: usize = 64;
+const CACHE_SLOTS: usize = 128;
 
 #[derive(Debug)]
 pub struct Symbols {
@@ -87,13 +87,37 @@ struct Cached {
     class: Class,
 }
 
-/// The cache slot of `name`: from its length and end bytes, which tell a scene's few hot
-/// names apart about as well as a full hash and cost far less.
+/// Caches the class of `entry`, which is becoming the entry that lookups of `name` find
+/// (it is going into the innermost table that has `name`): a loop or a macro body reads
+/// the name again right away.
+fn cache_class(cache: &mut [Cached], generation: u64, name: &Rc<str>, entry: &Entry) {
+    let class = match entry {
+        Entry::Value(v) => Num::from_value(v).map_or(Class::Other, Class::Numeric),
+        Entry::Macro(m) => Class::Macro(m.clone()),
+        Entry::Uninitialized => Class::Other,
+        // A reference stands for another name's entry: the slot stays empty.
+        Entry::Ref { .. } => {
+            cache[slot(name)].generation = 0;
+            return;
+        }
+    };
+    cache[slot(name)] = Cached {
+        generation,
+        key: Some(name.clone()),
+        class,
+    };
+}
+
+/// The cache slot of `name`: from its length and its first, second and last bytes, which
+/// tell a scene's few hot names apart about as well as a full hash and cost far less.
+/// They are mixed by a multiplication whose top bits pick the slot, so that one-letter
+/// names (macro parameters, loop counters) do not crowd into a few slots.
 fn slot(name: &str) -> usize {
     let b = name.as_bytes();
-    let (first, last) = (b.first().copied(), b.last().copied());
-    let h = b.len() * 31 + usize::from(first.unwrap_or(0)) * 7 + usize::from(last.unwrap_or(0));
-    h & (CACHE_SLOTS - 1)
+    let byte = |i: Option<&u8>| u64::from(i.copied().unwrap_or(0));
+    let key = b.len() as u64 | byte(b.first()) << 16 | byte(b.get(1)) << 24 | byte(b.last()) << 32;
+    let h = key.wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    (h >> (64 - CACHE_SLOTS.trailing_zeros())) as usize
 }
 
 impl Symbols {
@@ -286,20 +310,10 @@ impl Symbols {
             match t.get_mut(&*name) {
                 Some(Entry::Ref { .. }) => break,
                 Some(e) => {
-                    *e = entry;
-                    // Seen from the innermost table this is the entry lookups find, so
-                    // its new class can go straight into the cache (a loop reads the
-                    // name again right away).
                     if innermost {
-                        if let Entry::Value(v) = e {
-                            let class = Num::from_value(v).map_or(Class::Other, Class::Numeric);
-                            self.cache.get_mut()[slot(&name)] = Cached {
-                                generation: self.generation,
-                                key: Some(name.clone()),
-                                class,
-                            };
-                        }
+                        cache_class(self.cache.get_mut(), self.generation, &name, &entry);
                     }
+                    *e = entry;
                     return;
                 }
                 None => {}
@@ -320,6 +334,10 @@ impl Symbols {
     pub fn local_at(&mut self, depth: usize, name: Rc<str>, entry: Entry) {
         self.changed(&name);
         let depth = depth.min(self.top());
+        if depth == self.top() && !matches!(self.tables[depth].get(&*name), Some(Entry::Ref { .. }))
+        {
+            cache_class(self.cache.get_mut(), self.generation, &name, &entry);
+        }
         match self.tables[depth].get_mut(&*name) {
             Some(Entry::Ref { .. }) => {}
             Some(e) => {
@@ -338,7 +356,7 @@ impl Symbols {
 
     /// Binds a macro parameter in the innermost table without writing through.
     pub fn bind(&mut self, name: Rc<str>, entry: Entry) {
-        self.changed(&name);
+        cache_class(self.cache.get_mut(), self.generation, &name, &entry);
         let top = self.top();
         self.tables[top].insert(name, entry);
     }
