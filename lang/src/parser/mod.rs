@@ -10,7 +10,9 @@
 //! directives), `flow` (conditionals and loops), `declare` (`#declare`/`#local`/arrays),
 //! `macros`, `include`, `fileio` (`#fopen`…), `expr` (expressions), `builtins` (built-in
 //! functions), `objects` (`trace`, `min_extent`…), `strings`, `colour`, `describe` (token names in messages), `funcparse` (user
-//! functions), `spline`, [`symbols`], [`value`].
+//! functions), `spline`, [`symbols`], [`value`], and `replay` / `replay_declare`, which
+//! carry out expressions and declarations met again in a loop or macro body from a
+//! record of their first reading.
 //!
 //! Depth: macro calls, includes and expression nesting are limited by counters
 //! (`MAX_MACRO_DEPTH`, `MAX_INCLUDE_DEPTH`, expression nesting); the driver runs the parser
