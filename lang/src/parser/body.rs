@@ -2,9 +2,14 @@
 //! a big file lexed a chunk at a time, whose tokens are dropped once read unless an open
 //! loop may read them again. A million-triangle mesh2 would otherwise keep tens of
 //! millions of tokens in memory for the whole parse.
+//!
+//! Long runs of literal vectors (a mesh2's lists) may also be read here straight from the
+//! tokens, without the interpreter: see [`Parser::plain_vectors`].
 
+use super::Parser;
 use crate::diag::Diagnostic;
-use crate::lexer::{Cursor, Token, Tokens};
+use crate::lexer::{Cursor, Token, TokenKind, Tokens};
+use crate::math::Vec3;
 use crate::source::SourceMap;
 use std::rc::Rc;
 
@@ -78,6 +83,15 @@ impl Body {
         }
     }
 
+    /// The lexed tokens from index `i` on (none if `i` is dropped or not lexed yet).
+    pub fn from(&self, i: usize) -> &[Token] {
+        let (tokens, first) = match self {
+            Body::Shared(t) => (&t[..], Some(i)),
+            Body::Streamed(s) => (&s.tokens[..], i.checked_sub(s.base)),
+        };
+        first.and_then(|f| tokens.get(f..)).unwrap_or(&[])
+    }
+
     /// Tokens `start..=end` (lexed already) as a shared vector, with the new indices of
     /// `start` and `end`: a macro body outlives the streamed buffer it was read from.
     pub fn share(&self, start: usize, end: usize) -> (Tokens, usize, usize) {
@@ -89,4 +103,114 @@ impl Body {
             }
         }
     }
+}
+
+impl Parser {
+    /// The lexed tokens ahead in the top frame, up to its end, when nothing is peeked and
+    /// no expression is open: no frame ends among them, and the interpreter would carry
+    /// out nothing before a `#`, a macro name or an identifier, so a run of punctuation
+    /// and float literals at their start means exactly what it says. Empty otherwise.
+    fn plain_ahead(&self) -> &[Token] {
+        let Some(f) = self.stream.frames.last() else {
+            return &[];
+        };
+        if self.stream.peeked.is_some() || self.expr_depth != 0 || f.pos >= f.end {
+            return &[];
+        }
+        let ahead = f.tokens.from(f.pos);
+        &ahead[..ahead.len().min(f.end - f.pos)]
+    }
+
+    /// Reads up to `max` literal vectors, each with its comma, while they are plain tokens
+    /// (see [`plain_vector`]) and `take`, given each vector and the token after its comma
+    /// (`None` when it is not lexed yet), accepts them. Returns how many it read; what it
+    /// did not read is left for the interpreter, which then gives the same values and
+    /// diagnostics as ever.
+    pub(crate) fn plain_vectors(
+        &mut self,
+        max: usize,
+        mut take: impl FnMut(Vec3, Option<&Token>) -> bool,
+    ) -> usize {
+        self.unpeek_punct();
+        let ahead = self.plain_ahead();
+        let (mut used, mut count) = (0, 0);
+        while count < max {
+            let Some((v, k)) = plain_vector(&ahead[used..]) else {
+                break;
+            };
+            if !take(v, ahead.get(used + k)) {
+                break;
+            }
+            used += k;
+            count += 1;
+        }
+        self.skip_plain(used);
+        count
+    }
+
+    /// Gives a peeked punctuation token back to the top frame if that frame has just
+    /// given it (a look for texture indices after a face peeks the next face's `<`):
+    /// reading it again gives the same token and carries out nothing.
+    fn unpeek_punct(&mut self) {
+        let Some(
+            t @ Token {
+                kind: TokenKind::Punct(_),
+                ..
+            },
+        ) = &self.stream.peeked
+        else {
+            return;
+        };
+        let Some(f) = self.stream.frames.last_mut() else {
+            return;
+        };
+        if f.pos > 0 && f.pos <= f.end && f.tokens.get(f.pos - 1) == Some(t) {
+            f.pos -= 1;
+            self.stream.peeked = None;
+        }
+    }
+
+    /// Consumes the first `n` tokens of [`Self::plain_ahead`], as `next` would have.
+    fn skip_plain(&mut self, n: usize) {
+        if n == 0 {
+            return;
+        }
+        let f = self.stream.top();
+        let last = f.tokens.get(f.pos + n - 1).map(|t| t.span);
+        f.pos += n;
+        if let Some(span) = last {
+            self.stream.last_span = span;
+        }
+        self.stream.settle();
+    }
+}
+
+/// A literal `<x, y, z>` and the `,` after it at the start of `t`, each component a float
+/// literal or a negated one: the vector and the number of tokens, comma included. Then the
+/// interpreter would read the same vector (a `-` before a literal negates it, and the
+/// comma ends the expression), so the tokens can be consumed as one.
+fn plain_vector(t: &[Token]) -> Option<(Vec3, usize)> {
+    let punct = |i: usize, p: &str| matches!(t.get(i), Some(Token { kind: TokenKind::Punct(q), .. }) if *q == p);
+    if !punct(0, "<") {
+        return None;
+    }
+    let mut c = [0.0; 3];
+    let mut i = 1;
+    for (k, close) in [",", ",", ">"].into_iter().enumerate() {
+        let negate = punct(i, "-");
+        i += negate as usize;
+        let Some(Token {
+            kind: TokenKind::Float(v),
+            ..
+        }) = t.get(i)
+        else {
+            return None;
+        };
+        c[k] = if negate { -v } else { *v };
+        if !punct(i + 1, close) {
+            return None;
+        }
+        i += 2;
+    }
+    punct(i, ",").then(|| (Vec3::new(c[0], c[1], c[2]), i + 1))
 }

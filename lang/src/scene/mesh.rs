@@ -338,10 +338,21 @@ fn parse_vector_list(
     let n = parse_int(p)?.max(0) as usize;
     comma(p)?;
     let mut list = Vec::with_capacity(n.min(1 << 20));
-    for _ in 0..n {
-        let v = p.parse_vector()?;
-        list.push(f(p, v)?);
-        comma(p)?;
+    while list.len() < n {
+        let start = list.len();
+        let plain = p.plain_vectors(n - start, |v, _| {
+            list.push(v);
+            true
+        });
+        if plain == 0 {
+            let v = p.parse_vector()?;
+            list.push(f(p, v)?);
+            comma(p)?;
+            continue;
+        }
+        for v in &mut list[start..] {
+            *v = f(p, *v)?;
+        }
     }
     close(p, context)?;
     Ok(list)
@@ -379,22 +390,39 @@ fn parse_index_block(
     }
     comma(p)?;
     let mut list = Vec::with_capacity(n.min(1 << 20));
-    for _ in 0..n {
+    while list.len() < n {
+        let plain = p.plain_vectors(n - list.len(), |v, after| {
+            // A face is followed by texture indices unless a `<` or the `}` comes next
+            // (neither starts a float); the interpreter reads those that are.
+            let untextured =
+                !faces || matches!(after.map(|t| &t.kind), Some(TokenKind::Punct("<" | "}")));
+            let idx = face_index(v, limit).filter(|_| untextured);
+            idx.inspect(|&idx| list.push((idx, NO_INDEX))).is_some()
+        });
+        if plain > 0 {
+            continue;
+        }
         let at = p.peek()?.span;
         let v = p.parse_vector()?;
         comma(p)?;
-        let idx = [v.x, v.y, v.z].map(|c| c as i64);
-        if idx.iter().any(|&i| i < 0 || i as usize >= limit) {
+        let Some(idx) = face_index(v, limit) else {
             return Err(p.error(format!("Mesh index out of range in '{context}'."), at));
-        }
+        };
         let tex = match textures {
             Some(count) => parse_face_textures(p, count, at)?,
             None => NO_INDEX,
         };
-        list.push((idx.map(|i| i as u32), tex));
+        list.push((idx, tex));
     }
     close(p, context)?;
     Ok(list)
+}
+
+/// The three indices of `v` (truncated, as POV-Ray does), if all are below `limit`.
+fn face_index(v: Vec3, limit: usize) -> Option<[u32; 3]> {
+    let idx = [v.x, v.y, v.z].map(|c| c as i64);
+    let inside = idx.iter().all(|&i| i >= 0 && (i as usize) < limit);
+    inside.then(|| idx.map(|i| i as u32))
 }
 
 /// Up to three texture indices after a face: the first, or [`NO_INDEX`].
