@@ -6,11 +6,13 @@
 //! runs into the end of the good tokens.
 
 pub mod fxhash;
+mod number;
 pub mod reserved;
 
 use crate::diag::Diagnostic;
 use crate::source::{FileId, Span};
 use fxhash::FxHashMap;
+use number::Digits;
 use std::rc::Rc;
 
 #[derive(Clone, Debug, PartialEq)]
@@ -44,12 +46,6 @@ pub struct Lexed {
     pub tokens: Vec<Token>,
     pub error: Option<Box<Diagnostic>>,
 }
-
-const PUNCT2: [&str; 3] = ["<=", ">=", "!="];
-const PUNCT1: [&str; 29] = [
-    "{", "}", "(", ")", "[", "]", "<", ">", "=", "!", "&", "|", "+", "-", "*", "/", "?", ":", ",",
-    ".", ";", "#", "'", "$", "%", "^", "~", "@", "`",
-];
 
 /// Tokenises `text` (file `file`).
 pub fn lex(file: FileId, text: &str) -> Lexed {
@@ -249,18 +245,24 @@ impl Lexer<'_> {
         TokenKind::Ident(name)
     }
 
-    fn digits(&mut self) {
-        while self.at(self.pos).is_ascii_digit() {
+    /// Skips a run of digits, adding them to `to`; returns how many there were.
+    fn digits(&mut self, to: &mut Digits) -> i64 {
+        let start = self.pos;
+        while let Some(&d @ b'0'..=b'9') = self.src.get(self.pos) {
+            to.push(d);
             self.pos += 1;
         }
+        (self.pos - start) as i64
     }
 
     fn number(&mut self) -> LResult<f64> {
         let start = self.pos;
-        self.digits();
+        let mut digits = Digits::default();
+        self.digits(&mut digits);
+        let mut fraction = 0;
         if self.at(self.pos) == b'.' {
             self.pos += 1;
-            self.digits();
+            fraction = self.digits(&mut digits);
             if self.at(self.pos) == b'.' && self.at(self.pos + 1).is_ascii_digit() {
                 return Err(self.err(
                     "Unexpected additional '.' in floating-point number",
@@ -270,18 +272,25 @@ impl Lexer<'_> {
             }
         }
         let mut end = self.pos;
+        let mut exponent = 0;
         // As in POV-Ray, `e` and a sign belong to the number even without exponent
         // digits (`1e+` is 1).
         if matches!(self.at(self.pos), b'e' | b'E') {
             self.pos += 1;
+            let negative = self.at(self.pos) == b'-';
             if matches!(self.at(self.pos), b'+' | b'-') {
                 self.pos += 1;
             }
-            let digits = self.pos;
-            self.digits();
-            if self.pos > digits {
+            let mut exp = Digits::default();
+            if self.digits(&mut exp) > 0 {
                 end = self.pos;
+                // A long exponent gives no fast value; `str::parse` then has it.
+                exponent = exp.int().map_or(i64::MAX, |e| e.min(i64::MAX as u64) as i64);
+                exponent = if negative { -exponent } else { exponent };
             }
+        }
+        if let Some(v) = digits.fast_value(exponent.saturating_sub(fraction)) {
+            return Ok(v);
         }
         self.text[start..end]
             .parse()
@@ -336,12 +345,18 @@ impl Lexer<'_> {
     }
 
     fn punct(&mut self) -> LResult<&'static str> {
-        let rest = &self.src[self.pos..];
-        if let Some(p) = PUNCT2.iter().find(|p| rest.starts_with(p.as_bytes())) {
+        let c = self.src[self.pos];
+        let two = match (c, self.at(self.pos + 1)) {
+            (b'<', b'=') => Some("<="),
+            (b'>', b'=') => Some(">="),
+            (b'!', b'=') => Some("!="),
+            _ => None,
+        };
+        if let Some(p) = two {
             self.pos += 2;
             return Ok(p);
         }
-        if let Some(p) = PUNCT1.iter().find(|p| rest[0] == p.as_bytes()[0]) {
+        if let Some(p) = punct1(c) {
             self.pos += 1;
             return Ok(p);
         }
@@ -352,6 +367,42 @@ impl Lexer<'_> {
         );
         Err(self.err(&msg, self.pos, self.pos + ch.len_utf8()))
     }
+}
+
+/// The one-character punctuation `c` is, if any.
+fn punct1(c: u8) -> Option<&'static str> {
+    Some(match c {
+        b'{' => "{",
+        b'}' => "}",
+        b'(' => "(",
+        b')' => ")",
+        b'[' => "[",
+        b']' => "]",
+        b'<' => "<",
+        b'>' => ">",
+        b'=' => "=",
+        b'!' => "!",
+        b'&' => "&",
+        b'|' => "|",
+        b'+' => "+",
+        b'-' => "-",
+        b'*' => "*",
+        b'/' => "/",
+        b'?' => "?",
+        b':' => ":",
+        b',' => ",",
+        b'.' => ".",
+        b';' => ";",
+        b'#' => "#",
+        b'\'' => "'",
+        b'$' => "$",
+        b'%' => "%",
+        b'^' => "^",
+        b'~' => "~",
+        b'@' => "@",
+        b'`' => "`",
+        _ => return None,
+    })
 }
 
 #[cfg(test)]
