@@ -92,8 +92,17 @@ fn a_streamed_file_gives_the_same_mesh() {
             for c in 0..=columns {
                 let (x, z) = (c as f64 / 7.0 - 5.0, r as f64 / 3.0 - 4.0);
                 let y = ((c * 7 + r * 13) % 17) as f64 / 17.0;
-                s += &p(&format!("<{x:.6},{y:.6},{z:.6}>"));
-                s += ",";
+                let v = p(&format!("<{x:.6},{y:.6},{z:.6}>"));
+                s += &match (c + r) % 50 {
+                    // In a loop, read twice: the vectors must then stay tokens.
+                    _ if c == 0 && r == rows / 2 => {
+                        format!("#declare I = 0; #while (I < 2) #if (I = 1) {v}, #end #declare I = I + 1; #end")
+                    }
+                    // Spaces, comments and a directive between the vectors.
+                    0 => p(&format!("< - {x:.3} /* a */ ,{y:e} // b\n, {z}\t>")) + " ,",
+                    1 => v + ", #declare Q = 1;",
+                    _ => v + ",",
+                };
             }
         }
         s += "}\ntexture_list { 1, texture { pigment { rgb 1 } } }\nface_indices { ";
@@ -123,4 +132,21 @@ fn a_bad_index_is_reported_at_its_vector() {
     assert_eq!(d.message, "Mesh index out of range in 'face_indices'.");
     let at = src.find("<0,1,3>").unwrap() as u32;
     assert_eq!(d.span.map(|s| s.start), Some(at));
+}
+
+#[test]
+fn vectors_in_a_loop_of_a_streamed_file_are_read_again() {
+    // A loop body longer than a lexed chunk, in a file streamed for its long comment: the
+    // second pass must find every vector of the first.
+    assert_same(|p| {
+        let mut s = format!("/*{}*/\n", "c".repeat(1 << 20));
+        s += "mesh2 { vertex_vectors { 6003, <0,0,0>, <1,0,0>, <0,1,0>,\n";
+        s += "#declare I = 0; #while (I < 2)\n";
+        for k in 0..3000 {
+            s += &p(&format!("<{}, {}.5, -{}>", k, k % 7, k % 3));
+            s += ",";
+        }
+        s += "#declare I = I + 1; #end }\nface_indices { 1, <0,1,2> } }\n";
+        s
+    });
 }

@@ -22,7 +22,10 @@ pub(super) struct Digits {
 
 impl Digits {
     pub fn push(&mut self, d: u8) {
-        self.value = self.value.wrapping_mul(10).wrapping_add(u64::from(d - b'0'));
+        self.value = self
+            .value
+            .wrapping_mul(10)
+            .wrapping_add(u64::from(d - b'0'));
         self.count += 1;
     }
 
@@ -71,7 +74,11 @@ mod tests {
             let text = format!("{int}.{frac}e{exp}");
             if let Some(v) = fast(&int, &frac, exp) {
                 hits += 1;
-                assert_eq!(v.to_bits(), text.parse::<f64>().unwrap().to_bits(), "{text}");
+                assert_eq!(
+                    v.to_bits(),
+                    text.parse::<f64>().unwrap().to_bits(),
+                    "{text}"
+                );
             }
         }
         assert!(hits > 50_000, "{hits}");

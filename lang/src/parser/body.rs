@@ -19,6 +19,9 @@ pub(crate) const STREAM_BYTES: usize = 1 << 20;
 const CHUNK: usize = 1 << 14;
 /// Tokens kept behind the read position (the interpreter steps back over one at most).
 const MARGIN: usize = 16;
+/// Unread tokens a streamed body may drop to read their text directly: more than a
+/// literal vector has, so that one cut by the end of a chunk does not stop the reading.
+const REWIND: usize = 16;
 
 pub(crate) enum Body {
     Shared(Tokens),
@@ -92,6 +95,24 @@ impl Body {
         first.and_then(|f| tokens.get(f..)).unwrap_or(&[])
     }
 
+    /// The cursor of a streamed body, to read the text from token `i` on directly; the
+    /// few tokens lexed from there on (at most [`REWIND`]) are dropped for it.
+    fn text_cursor(&mut self, i: usize) -> Option<&mut Cursor> {
+        let Body::Streamed(s) = self else {
+            return None;
+        };
+        let from = i.checked_sub(s.base)?;
+        let unread = s.tokens.get(from..)?;
+        if s.cursor.done() || unread.len() > REWIND {
+            return None;
+        }
+        if let Some(first) = unread.first() {
+            s.cursor.rewind(first.span.start as usize);
+        }
+        s.tokens.truncate(from);
+        Some(&mut s.cursor)
+    }
+
     /// Tokens `start..=end` (lexed already) as a shared vector, with the new indices of
     /// `start` and `end`: a macro body outlives the streamed buffer it was read from.
     pub fn share(&self, start: usize, end: usize) -> (Tokens, usize, usize) {
@@ -133,18 +154,53 @@ impl Parser {
     ) -> usize {
         self.unpeek_punct();
         let ahead = self.plain_ahead();
-        let (mut used, mut count) = (0, 0);
+        let (mut used, mut count, mut refused) = (0, 0, false);
         while count < max {
             let Some((v, k)) = plain_vector(&ahead[used..]) else {
                 break;
             };
-            if !take(v, ahead.get(used + k)) {
+            refused = !take(v, ahead.get(used + k));
+            if refused {
                 break;
             }
             used += k;
             count += 1;
         }
         self.skip_plain(used);
+        if count < max && !refused {
+            count += self.plain_text_vectors(max - count, |c, after| {
+                take(Vec3::new(c[0], c[1], c[2]), after)
+            });
+        }
+        self.stream.settle();
+        count
+    }
+
+    /// Past the lexed tokens of a streamed file, [`Self::plain_vectors`] reads the text
+    /// itself: a mesh2's lists are then never made into tokens. Only where no open loop
+    /// may read them again (the tokens would not be there), and the vectors are then the
+    /// file's next tokens.
+    fn plain_text_vectors(
+        &mut self,
+        max: usize,
+        take: impl FnMut([f64; 3], Option<&Token>) -> bool,
+    ) -> usize {
+        if self.stream.peeked.is_some() || self.expr_depth != 0 || self.stream.hold.is_some() {
+            return 0;
+        }
+        let (f, sources) = self.stream.top_and_sources();
+        let looping = f.conds.iter().any(|c| c.resume_pos().is_some());
+        if looping || f.pos >= f.end {
+            return 0;
+        }
+        let Some(cursor) = f.tokens.text_cursor(f.pos) else {
+            return 0;
+        };
+        let text = &sources.get(cursor.file()).text;
+        let (count, last) = cursor.plain_vectors(text, max, take);
+        if let Some(span) = last {
+            self.stream.last_span = span;
+        }
         count
     }
 
@@ -170,7 +226,8 @@ impl Parser {
         }
     }
 
-    /// Consumes the first `n` tokens of [`Self::plain_ahead`], as `next` would have.
+    /// Consumes the first `n` tokens of [`Self::plain_ahead`], as `next` would have; the
+    /// caller settles the stream.
     fn skip_plain(&mut self, n: usize) {
         if n == 0 {
             return;
@@ -181,7 +238,6 @@ impl Parser {
         if let Some(span) = last {
             self.stream.last_span = span;
         }
-        self.stream.settle();
     }
 }
 

@@ -195,6 +195,16 @@ impl Stream {
         f.tokens.get(i).filter(|_| i < f.end)
     }
 
+    /// The top frame with the source map beside it: for reading a streamed file's text
+    /// straight from its cursor.
+    pub(crate) fn top_and_sources(&mut self) -> (&mut Frame, &SourceMap) {
+        let f = self.frames.last_mut();
+        (
+            f.expect("the main file frame is never popped"),
+            &self.sources,
+        )
+    }
+
     /// Nested include files currently open (the main file not counted).
     pub(crate) fn include_depth(&self) -> usize {
         let files = self
