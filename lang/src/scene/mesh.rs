@@ -275,8 +275,6 @@ pub fn parse_mesh2(p: &mut Parser, span: Span) -> PResult<Object> {
         None => return Err(p.error("Missing normal_indicies section in mesh2.", span)),
     };
     let uv_idx = match uv_idx {
-        // Without uv vectors the mesh keeps no uv, so the faces need no uv indices.
-        _ if !mesh.has_uv => Vec::new(),
         Some(uv) => uv,
         None if uv_count == vertices => faces.iter().map(|&(f, _)| f).collect(),
         None if uv_count <= 1 => vec![[0; 3]; faces.len()],
@@ -289,7 +287,7 @@ pub fn parse_mesh2(p: &mut Parser, span: Span) -> PResult<Object> {
     for (i, &(f, tex)) in faces.iter().enumerate() {
         let before = mesh.data.faces.len();
         mesh.face(f, normal_idx.get(i).copied(), tex);
-        if mesh.has_uv && mesh.data.faces.len() > before {
+        if mesh.data.faces.len() > before {
             mesh.uv.faces.push(uv_idx[i]);
         }
     }
