@@ -7,6 +7,7 @@
 
 pub mod fxhash;
 mod number;
+mod plain;
 pub mod reserved;
 
 use crate::diag::Diagnostic;
@@ -96,43 +97,6 @@ impl Cursor {
     pub fn rewind(&mut self, pos: usize) {
         debug_assert!(pos <= self.pos && !self.done);
         self.pos = self.pos.min(pos);
-    }
-
-    /// Reads literal vectors `<x, y, z>,` of float literals (each maybe negated) straight
-    /// from `text`, without making their tokens: they are exactly what the tokens would
-    /// be. Reads up to `max` of them while `take`, given each and the token after its
-    /// comma when that is a `<` or a `}` (else `None`), accepts them; stops, unmoved,
-    /// before anything else. Returns how many it read and the span of the last comma.
-    pub fn plain_vectors(
-        &mut self,
-        text: &str,
-        max: usize,
-        mut take: impl FnMut([f64; 3], Option<&Token>) -> bool,
-    ) -> (usize, Option<Span>) {
-        if self.done {
-            return (0, None);
-        }
-        let mut lx = Lexer {
-            file: self.file,
-            src: text.as_bytes(),
-            text,
-            pos: self.pos,
-            names: &mut self.names,
-        };
-        let (mut count, mut last) = (0, None);
-        while count < max {
-            let before = lx.pos;
-            let read = lx.plain_vector();
-            let accepted = read.is_some_and(|(v, _)| take(v, lx.lookahead().as_ref()));
-            let Some((_, comma)) = read.filter(|_| accepted) else {
-                lx.pos = before;
-                break;
-            };
-            last = Some(lx.span(comma, comma + 1));
-            count += 1;
-        }
-        self.pos = lx.pos;
-        (count, last)
     }
 
     /// Appends up to `max` tokens of `text` (the same text on every call) to `out`. At the
@@ -341,56 +305,6 @@ impl Lexer<'_> {
         self.text[start..end]
             .parse()
             .map_err(|_| self.err("Illegal floating-point number.", start, self.pos))
-    }
-
-    /// `<x, y, z>,` from here, read as the tokens would read it: the vector and where
-    /// its comma is, with the position after the comma. `None` (the position anywhere)
-    /// for anything else, a lexical error included.
-    fn plain_vector(&mut self) -> Option<([f64; 3], usize)> {
-        self.single(b'<')?;
-        let mut c = [0.0; 3];
-        for (k, close) in [b',', b',', b'>'].into_iter().enumerate() {
-            self.skip_trivia().ok()?;
-            let negate = self.at(self.pos) == b'-';
-            if negate {
-                self.pos += 1;
-                self.skip_trivia().ok()?;
-            }
-            let d = self.at(self.pos);
-            if !(d.is_ascii_digit() || (d == b'.' && self.at(self.pos + 1).is_ascii_digit())) {
-                return None;
-            }
-            let v = self.number().ok()?;
-            c[k] = if negate { -v } else { v };
-            self.single(close)?;
-        }
-        Some((c, self.single(b',')?))
-    }
-
-    /// The one-character punctuation `c` next (not the start of `<=` or `>=`): consumes it
-    /// and returns where it is.
-    fn single(&mut self, c: u8) -> Option<usize> {
-        self.skip_trivia().ok()?;
-        let at = self.pos;
-        let two = matches!(c, b'<' | b'>') && self.at(at + 1) == b'=';
-        if self.at(at) != c || two || at >= self.src.len() {
-            return None;
-        }
-        self.pos += 1;
-        Some(at)
-    }
-
-    /// The next token if it is a `<` or a `}`, without moving.
-    fn lookahead(&mut self) -> Option<Token> {
-        let back = self.pos;
-        let found = self.single(b'<').or_else(|| self.single(b'}'));
-        self.pos = back;
-        let at = found?;
-        let kind = TokenKind::Punct(if self.src[at] == b'<' { "<" } else { "}" });
-        Some(Token {
-            kind,
-            span: self.span(at, at + 1),
-        })
     }
 
     fn string(&mut self) -> LResult<Rc<str>> {
