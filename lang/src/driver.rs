@@ -32,7 +32,7 @@ fn read_source(path: &Path) -> Result<SourceFile, Diagnostic> {
             None,
         )
     })?;
-    let text = String::from_utf8_lossy(&bytes).into_owned();
+    let text = crate::source::decode(bytes);
     Ok(SourceFile::new(
         path.display().to_string(),
         path.to_path_buf(),

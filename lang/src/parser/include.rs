@@ -80,7 +80,7 @@ impl Parser {
             return Err(self.error(format!("Cannot open include file {name}."), t.span));
         };
         let text = match std::fs::read(&path) {
-            Ok(b) => String::from_utf8_lossy(&b).into_owned(),
+            Ok(b) => crate::source::decode(b),
             Err(e) => {
                 return Err(self.error(format!("Cannot open include file {name}: {e}."), t.span))
             }
