@@ -93,6 +93,34 @@ impl Aabb {
     /// The part `[t0, t1]` of `[0, t_max]` in which the ray is inside the box.
     #[inline]
     pub fn span(&self, ray: &Ray, t_max: f64) -> Option<(f64, f64)> {
+        let (o, inv) = (ray.origin, ray.inv_dir);
+        let near = [
+            (self.min.x - o.x) * inv.x,
+            (self.min.y - o.y) * inv.y,
+            (self.min.z - o.z) * inv.z,
+        ];
+        let far = [
+            (self.max.x - o.x) * inv.x,
+            (self.max.y - o.y) * inv.y,
+            (self.max.z - o.z) * inv.z,
+        ];
+        // A NaN (an origin exactly on a slab plane, with a ray parallel to it) is rare:
+        // the common case goes without a branch per axis.
+        if near.iter().chain(&far).any(|v| v.is_nan()) {
+            return self.span_on_a_plane(ray, t_max);
+        }
+        let lo = |a: usize| if near[a] < far[a] { near[a] } else { far[a] };
+        let hi = |a: usize| if near[a] < far[a] { far[a] } else { near[a] };
+        let max = |a: f64, b: f64| if a > b { a } else { b };
+        let min = |a: f64, b: f64| if a < b { a } else { b };
+        let t0 = max(max(0.0, lo(0)), max(lo(1), lo(2)));
+        let t1 = min(min(t_max, hi(0)), min(hi(1), hi(2)));
+        (t0 <= t1).then_some((t0, t1))
+    }
+
+    /// `span` axis by axis, for a ray that starts on a slab plane.
+    #[cold]
+    fn span_on_a_plane(&self, ray: &Ray, t_max: f64) -> Option<(f64, f64)> {
         let mut t0 = 0.0f64;
         let mut t1 = t_max;
         for a in 0..3 {
@@ -100,7 +128,7 @@ impl Aabb {
             let mut near = (self.min[a] - ray.origin[a]) * inv;
             let mut far = (self.max[a] - ray.origin[a]) * inv;
             if near.is_nan() || far.is_nan() {
-                // Origin exactly on a slab plane with a parallel ray: inside that slab.
+                // Parallel to the slab and on one of its planes: inside that slab.
                 if ray.origin[a] < self.min[a] || ray.origin[a] > self.max[a] {
                     return None;
                 }
