@@ -1,8 +1,9 @@
 //! The image loop: primary rays through every pixel of the requested region, in
-//! parallel on a local rayon pool. Without antialiasing rows are independent; with AA
-//! method 1 (§11.1) or 2 ([`adaptive`]) the image is cut into 32-pixel blocks like
-//! POV-Ray's render blocks, each processed in order with its own border samples, so the
-//! result does not depend on the thread count or scheduling.
+//! parallel on a local rayon pool whose threads take rows (or blocks) one at a time from
+//! a shared counter. Without antialiasing rows are independent; with AA method 1
+//! (§11.1) or 2 ([`adaptive`]) the image is cut into 32-pixel blocks like POV-Ray's
+//! render blocks, each processed in order with its own border samples, so the result
+//! does not depend on the thread count or scheduling.
 
 mod adaptive;
 
@@ -13,7 +14,7 @@ use crate::stats::Stats;
 use crate::trace::{TraceColour, Tracer};
 use crate::world::World;
 use crate::RenderOptions;
-use rayon::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// POV-Ray's default `Render_Block_Size`.
 const BLOCK: u32 = 32;
@@ -87,28 +88,55 @@ fn sample(tr: &mut Tracer, x: f64, y: f64, alpha: bool) -> TraceColour {
 
 fn render_plain(world: &World, opts: &RenderOptions, r: Region, image: &mut Image) -> Stats {
     let progress = Counter::new(opts.progress.as_ref(), u64::from(r.y1 - r.y0));
-    let rows: Vec<(u32, Vec<Pixel>, Stats)> = (r.y0..r.y1)
-        .into_par_iter()
-        .map_init(
-            || Tracer::new(world),
-            |tr, y| {
-                let before = std::mem::take(&mut tr.stats);
-                let row: Vec<Pixel> = (r.x0..r.x1)
-                    .map(|x| to_pixel(sample(tr, x as f64, y as f64, opts.output_alpha)))
-                    .collect();
-                let mut stats = std::mem::replace(&mut tr.stats, before);
-                stats.pixels += row.len() as u64;
-                progress.tick();
-                (y, row, stats)
-            },
-        )
-        .collect();
-    let mut total = Stats::default();
-    for (y, row, stats) in rows {
+    let (rows, mut total) = share_units(world, (r.y1 - r.y0) as usize, |tr, i| {
+        let y = r.y0 + i as u32;
+        let row: Vec<Pixel> = (r.x0..r.x1)
+            .map(|x| to_pixel(sample(tr, x as f64, y as f64, opts.output_alpha)))
+            .collect();
+        progress.tick();
+        row
+    });
+    for (y, row) in (r.y0..).zip(rows) {
+        total.pixels += row.len() as u64;
         image.row_mut(y)[r.x0 as usize..r.x1 as usize].copy_from_slice(&row);
-        total += &stats;
     }
     total
+}
+
+/// Runs `work` on units `0..count` on every thread of the current pool, each thread with
+/// its own tracer, and returns the results in unit order with the summed statistics.
+/// Threads take the next unit from a shared counter as they finish one, so they all stay
+/// busy until the last units: rayon's adaptive splitting of a range can leave a thread
+/// alone with a long unsplittable stretch of rows (on glass.pov one of two threads
+/// idled for half the render). A unit's result does not depend on which thread traced
+/// it, so the image does not depend on the thread count or the scheduling.
+fn share_units<'w, T: Send>(
+    world: &'w World,
+    count: usize,
+    work: impl Fn(&mut Tracer<'w>, usize) -> T + Sync,
+) -> (Vec<T>, Stats) {
+    let next = AtomicUsize::new(0);
+    let per_thread = rayon::broadcast(|_| {
+        let mut tr = Tracer::new(world);
+        let mut done = Vec::new();
+        loop {
+            let unit = next.fetch_add(1, Ordering::Relaxed);
+            if unit >= count {
+                break;
+            }
+            done.push((unit, work(&mut tr, unit)));
+        }
+        (done, tr.stats)
+    });
+    let mut slots: Vec<Option<T>> = std::iter::repeat_with(|| None).take(count).collect();
+    let mut total = Stats::default();
+    for (done, stats) in per_thread {
+        total += &stats;
+        for (unit, result) in done {
+            slots[unit] = Some(result);
+        }
+    }
+    (slots.into_iter().flatten().collect(), total)
 }
 
 /// A colour with transmit, as AA averages it.
@@ -178,21 +206,12 @@ fn render_aa(
     };
     let blocks = grid_blocks(r, opts.width, opts.height);
     let progress = Counter::new(opts.progress.as_ref(), blocks.len() as u64);
-    let done: Vec<(Region, Vec<Sample>, Stats)> = blocks
-        .into_par_iter()
-        .map_init(
-            || Tracer::new(world),
-            |tr, b| {
-                let before = std::mem::take(&mut tr.stats);
-                let px = trace_block(tr, b);
-                let stats = std::mem::replace(&mut tr.stats, before);
-                progress.tick();
-                (b, px, stats)
-            },
-        )
-        .collect();
-    let mut total = Stats::default();
-    for (b, px, stats) in done {
+    let (done, mut total) = share_units(world, blocks.len(), |tr, i| {
+        let px = trace_block(tr, blocks[i]);
+        progress.tick();
+        px
+    });
+    for (&b, px) in blocks.iter().zip(done) {
         let bw = (b.x1 - b.x0) as usize;
         for (j, y) in (b.y0..b.y1).enumerate() {
             for (i, x) in (b.x0..b.x1).enumerate() {
@@ -204,7 +223,6 @@ fn render_aa(
                 image.set(x, y, to_pixel(TraceColour { rgb: s.rgb, t: s.t }));
             }
         }
-        total += &stats;
     }
     total
 }
