@@ -146,14 +146,23 @@ pub struct RenderResult {
 /// Renders `scene` as POV-Ray 3.7 would. The image is in working space; the same
 /// options always give the same pixels, whatever the thread count.
 pub fn render(scene: &Scene, opts: &RenderOptions) -> RenderResult {
-    let paths = opts.library_paths.clone();
-    let (world, mut warnings) =
-        world::World::build_with_paths(scene, opts.width, opts.height, opts.accel, paths);
-    let (image, stats) = raster::render_image(&world, opts);
-    warnings.extend(world.render_warnings());
-    RenderResult {
-        image,
-        warnings,
-        stats,
-    }
+    raster::in_pool(opts.threads, || {
+        let paths = opts.library_paths.clone();
+        let (world, mut warnings) =
+            world::World::build_with_paths(scene, opts.width, opts.height, opts.accel, paths);
+        let (image, stats) = raster::render_image(&world, opts);
+        warnings.extend(world.render_warnings());
+        drop_in_background(world);
+        RenderResult {
+            image,
+            warnings,
+            stats,
+        }
+    })
+}
+
+/// Frees `value` on a thread of its own: a big scene's world or AST takes milliseconds
+/// to free, time the caller need not wait for (and a process about to exit never does).
+pub fn drop_in_background<T: Send + 'static>(value: T) {
+    std::thread::spawn(move || drop(value));
 }

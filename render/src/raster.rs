@@ -47,26 +47,33 @@ impl Region {
     }
 }
 
-/// Renders `world` into a fresh image; also returns the summed statistics.
+/// Runs `f` on a local pool of `threads` workers (0: one per core), so that everything
+/// it runs in parallel, the BVH builds of the world as well as the image loop, keeps to
+/// `+WT`. Without a pool (when one cannot be made) `f` runs on rayon's global one.
+pub fn in_pool<R: Send>(threads: usize, f: impl FnOnce() -> R + Send) -> R {
+    // Deep reflection/refraction chains (max_trace_level up to 256) recurse; give the
+    // workers room for them.
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .stack_size(STACK_BYTES)
+        .build();
+    match pool {
+        Ok(pool) => pool.install(f),
+        Err(_) => f(),
+    }
+}
+
+/// Renders `world` into a fresh image on the threads of the current pool (see
+/// [`in_pool`]); also returns the summed statistics.
 pub fn render_image(world: &World, opts: &RenderOptions) -> (Image, Stats) {
     let mut image = Image::new(opts.width, opts.height);
     let region = Region::of(opts);
     if region.x0 >= region.x1 || region.y0 >= region.y1 {
         return (image, Stats::default());
     }
-    // Deep reflection/refraction chains (max_trace_level up to 256) recurse; give the
-    // workers room for them.
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(opts.threads)
-        .stack_size(STACK_BYTES)
-        .build();
-    let run = |image: &mut Image| match opts.antialias {
-        Some(threshold) => render_aa(world, opts, region, threshold, image),
-        None => render_plain(world, opts, region, image),
-    };
-    let stats = match pool {
-        Ok(pool) => pool.install(|| run(&mut image)),
-        Err(_) => run(&mut image),
+    let stats = match opts.antialias {
+        Some(threshold) => render_aa(world, opts, region, threshold, &mut image),
+        None => render_plain(world, opts, region, &mut image),
     };
     (image, stats)
 }

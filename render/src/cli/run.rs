@@ -61,7 +61,9 @@ pub fn run(mode: Mode, s: &Settings, r: &mut Reporter) -> Result<(), Failed> {
         Target::Image(opts, None) => {
             let output = frame_output(s, &scene_path, None).map_err(|e| fail(r, e))?;
             let (scene, mut sources) = parse(s, &scene_path, None, r)?;
-            render_and_write(s, &scene, &mut sources, &opts, output, r)
+            let written = render_and_write(s, &scene, &mut sources, &opts, output, r);
+            crate::drop_in_background(scene);
+            written
         }
         Target::Explain(opts, (x, y)) => {
             let (scene, mut sources) = parse(s, &scene_path, None, r)?;

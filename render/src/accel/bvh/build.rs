@@ -20,8 +20,11 @@ const SAH_DEPTH: usize = 64;
 /// Deepest inner node of any tree: median splits of at most 2^32 items reach leaves of
 /// [`MAX_LEAF`] within 31 levels.
 pub const MAX_DEPTH: usize = SAH_DEPTH + 32;
-/// Subtrees with this many items are built on their own thread.
-const PARALLEL: usize = 64 * 1024;
+/// Subtrees with this many items, in the top [`PARALLEL_DEPTH`] levels, are built on
+/// their own thread: up to 16 tasks keep two to eight threads busy, while deeper
+/// parallel levels would only add copies of the subtrees' nodes (see [`append`]).
+const PARALLEL: usize = 4096;
+const PARALLEL_DEPTH: usize = 4;
 
 #[derive(Clone, Copy)]
 struct Prim {
@@ -130,7 +133,7 @@ fn subtree(
     out.push(Node::new([&span.bounds; 2], [Child::default(); 2]));
     let n = prims.len();
     let (l, r) = prims.split_at_mut(mid);
-    let ((lc, ld), (rc, rd)) = if n >= PARALLEL {
+    let ((lc, ld), (rc, rd)) = if n >= PARALLEL && depth < PARALLEL_DEPTH {
         // The left half goes straight into `out`, the right one into an array of its
         // own appended after it: the same depth-first layout as the serial build.
         let ((lc, ld), (rv, rc, rd)) = rayon::join(
@@ -424,7 +427,7 @@ mod tests {
 
     #[test]
     fn the_tree_does_not_depend_on_the_thread_count() {
-        let boxes: Vec<Aabb> = (0..3 * PARALLEL)
+        let boxes: Vec<Aabb> = (0..30 * PARALLEL)
             .map(|i| unit_at(((i * 7919) % 10007) as f64 * 0.3))
             .collect();
         let serial = rayon::ThreadPoolBuilder::new()
