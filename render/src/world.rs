@@ -27,10 +27,12 @@ use crate::unsupported::{self, Feature};
 use lang::ast::{self, CsgOp, Interior, ObjectFlags, Scene, Shape};
 use lang::diag::Diagnostic;
 use lang::source::Span;
+use materials::MaterialTable;
 use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
 
 mod blockers;
+mod materials;
 pub use blockers::{Blocker, Reach};
 
 /// A top-level object with the visibility flags that select which rays see it.
@@ -180,8 +182,8 @@ struct Inherit<'a> {
     light_set: u32,
 }
 
-struct Builder {
-    materials: Vec<Material>,
+struct Builder<'s> {
+    materials: MaterialTable<'s>,
     interiors: Vec<Interior>,
     hollow: Vec<bool>,
     groups: LightGroups,
@@ -222,7 +224,7 @@ impl World {
     ) -> (World, Vec<Diagnostic>) {
         let mut b = Builder {
             library_paths,
-            materials: Vec::new(),
+            materials: MaterialTable::new(),
             interiors: vec![Interior::default()],
             hollow: vec![false],
             groups: LightGroups::default(),
@@ -270,17 +272,17 @@ impl World {
             })
             .collect();
         let g = &scene.global;
+        let materials = b.materials.finish(&b.noise, &mut b.warnings);
         let world = World {
             accel: Accel::build(accel, &boxes),
             bvh_items: bounded,
             unbounded,
             objects,
-            shadow_filters: b
-                .materials
+            shadow_filters: materials
                 .iter()
                 .map(crate::shadow::constant_filter)
                 .collect(),
-            materials: b.materials,
+            materials,
             interiors: b.interiors,
             lights,
             group_lights: b.groups.lights,
@@ -460,7 +462,7 @@ impl<'w> Nearest<'w> {
 /// parse-time queries.
 pub fn object_node(obj: &ast::Object) -> Option<Node> {
     let mut b = Builder {
-        materials: Vec::new(),
+        materials: MaterialTable::new(),
         interiors: vec![Interior::default()],
         hollow: vec![false],
         groups: LightGroups::default(),
@@ -507,12 +509,12 @@ fn containing(objects: &[TopObject], p: Vec3) -> impl Iterator<Item = u32> + '_ 
         .filter_map(move |o| o.node.leaf_containing(p).map(|l| l.interior))
 }
 
-impl Builder {
+impl<'s> Builder<'s> {
     fn light(&mut self, l: &ast::Light) -> Light {
         world_light(&mut self.warnings, l)
     }
 
-    fn interior_for(&mut self, obj: &ast::Object, parent: Option<u32>) -> u32 {
+    fn interior_for(&mut self, obj: &'s ast::Object, parent: Option<u32>) -> u32 {
         match parent {
             // A child that declares nothing shares its parent's interior (POV-Ray's
             // Post_Process shares the pointer). The interpreter may already have copied the
@@ -536,7 +538,7 @@ impl Builder {
         }
     }
 
-    fn material_for(&mut self, obj: &ast::Object, inh: Inherit) -> u32 {
+    fn material_for(&mut self, obj: &'s ast::Object, inh: Inherit<'s>) -> u32 {
         if !self.shade {
             return 0;
         }
@@ -551,17 +553,14 @@ impl Builder {
             &obj.texture[..]
         };
         let inner = obj.interior_texture.as_deref().or(inh.interior_texture);
-        let mut ws = Vec::new();
-        let m = Material::compile(texture, inner, &self.noise, &mut ws);
         // Texture warnings keep their own location (if the AST has one) rather than the
         // object's: a declared texture used by many objects is reported once.
-        self.warnings.absorb(ws, None);
-        self.materials.push(m);
-        self.materials.len() as u32 - 1
+        self.materials
+            .defer(texture, inner, self.warnings.list.len())
     }
 
     /// What the children of CSG `obj` inherit, with `obj`'s interior and material ids.
-    fn child_inherit<'a>(&mut self, obj: &'a ast::Object, inh: Inherit<'a>) -> Inherit<'a> {
+    fn child_inherit(&mut self, obj: &'s ast::Object, inh: Inherit<'s>) -> Inherit<'s> {
         let interior = self.interior_for(obj, inh.interior);
         let material = self.material_for(obj, inh);
         Inherit {
@@ -587,8 +586,8 @@ impl Builder {
     /// visibility flags (merged with the union's).
     fn top_level(
         &mut self,
-        obj: &ast::Object,
-        inh: Inherit,
+        obj: &'s ast::Object,
+        inh: Inherit<'s>,
         flags: ObjectFlags,
         out: &mut Vec<TopObject>,
     ) {
@@ -622,7 +621,7 @@ impl Builder {
         }
     }
 
-    fn node(&mut self, obj: &ast::Object, inh: Inherit) -> Option<Node> {
+    fn node(&mut self, obj: &'s ast::Object, inh: Inherit<'s>) -> Option<Node> {
         let geom = match &obj.shape {
             Shape::Csg { op, children } => {
                 let child_inh = self.child_inherit(obj, inh);
@@ -720,7 +719,7 @@ impl Builder {
     }
 
     /// A mesh's shared geometry, with world materials for its face textures.
-    fn mesh(&mut self, mesh: &ast::Mesh, obj: &ast::Object, inh: Inherit) -> Geometry {
+    fn mesh(&mut self, mesh: &ast::Mesh, obj: &'s ast::Object, inh: Inherit<'s>) -> Geometry {
         let key = Arc::as_ptr(&mesh.data) as usize;
         let geometry = self
             .meshes
@@ -738,8 +737,7 @@ impl Builder {
                 let mut ws = Vec::new();
                 let m = Material::compile(std::slice::from_ref(t), inner, &self.noise, &mut ws);
                 self.warnings.absorb(ws, None);
-                self.materials.push(m);
-                self.materials.len() as u32 - 1
+                self.materials.push(m)
             })
             .collect();
         Geometry::Mesh(Mesh::new(geometry, mesh.inside_vector, materials).with_uv(mesh.uv.clone()))
@@ -752,7 +750,7 @@ impl Builder {
         if !self.shade || !b.multi_textured() {
             return own;
         }
-        let mut opaque = self.materials[own as usize].opaque;
+        let mut opaque = self.materials.get(own, &self.noise).opaque;
         let ids = b
             .components
             .iter()
@@ -764,18 +762,17 @@ impl Builder {
                 let m = Material::compile(&c.texture, None, &self.noise, &mut ws);
                 self.warnings.absorb(ws, None);
                 opaque &= m.opaque;
-                self.materials.push(m);
-                self.materials.len() as u32 - 1
+                self.materials.push(m)
             })
             .collect();
         g.set_component_materials(ids);
-        if opaque || !self.materials[own as usize].opaque {
+        let own_material = self.materials.get(own, &self.noise);
+        if opaque || !own_material.opaque {
             return own;
         }
-        let mut m = self.materials[own as usize].clone();
+        let mut m = own_material.clone();
         m.opaque = false;
-        self.materials.push(m);
-        self.materials.len() as u32 - 1
+        self.materials.push(m)
     }
 
     /// A height field's grid, read from its image; `None` (warned) when it cannot be.
@@ -798,7 +795,7 @@ impl Builder {
     }
 
     /// Applies `inverse` and `clipped_by`.
-    fn finish_node(&mut self, node: Node, obj: &ast::Object) -> Node {
+    fn finish_node(&mut self, node: Node, obj: &'s ast::Object) -> Node {
         let node = if obj.flags.inverse {
             node.invert()
         } else {
