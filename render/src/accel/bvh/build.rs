@@ -2,8 +2,9 @@
 //! axis. Items are copied once into compact `f32` records (outward-rounded boxes) that
 //! are partitioned in place, so each level costs one binning pass and one partition
 //! pass over its items: O(n log n) with no refolding of boxes, since both children's
-//! boxes come out of those passes. Large subtrees are built in parallel; the node array
-//! is laid out in depth-first order whatever the thread count, so the tree is the same.
+//! boxes come out of those passes. The first pass over all items, the binning of large
+//! nodes and large subtrees run in parallel; the node array is laid out in depth-first
+//! order whatever the thread count, so the tree is the same.
 
 use super::node::{Box32, Child, Node};
 use crate::math::Aabb;
@@ -25,6 +26,11 @@ pub const MAX_DEPTH: usize = SAH_DEPTH + 32;
 /// parallel levels would only add copies of the subtrees' nodes (see [`append`]).
 const PARALLEL: usize = 4096;
 const PARALLEL_DEPTH: usize = 4;
+/// Items per task of the first pass over all items and of parallel binning.
+const CHUNK: usize = 4096;
+/// Nodes with this many items are binned in parallel: only the top levels of big trees,
+/// where fewer subtrees than threads are being built.
+const PARALLEL_BINNING: usize = 64 * 1024;
 
 #[derive(Clone, Copy)]
 struct Prim {
@@ -83,24 +89,37 @@ pub struct Built {
 
 /// Builds over `n` items, item `i` with bounds `bounds_of(i)`.
 pub fn build(n: usize, bounds_of: impl Fn(usize) -> Aabb + Sync) -> Built {
-    let mut prims: Vec<Prim> = (0..n)
-        .into_par_iter()
-        .with_min_len(4096)
-        .map(|i| Prim {
-            bounds: Box32::outward(&bounds_of(i)),
-            id: i as u32,
-        })
-        .collect();
+    let mut prims = vec![
+        Prim {
+            bounds: Box32::EMPTY,
+            id: 0,
+        };
+        n
+    ];
+    // One pass makes the records and measures them: each item's box is computed once
+    // (for a mesh, three vertex lookups) and the records are read while still in cache.
     // Unions are exact, so any reduction order gives the same boxes.
-    let bounds = (0..n)
-        .into_par_iter()
-        .with_min_len(4096)
-        .map(&bounds_of)
-        .reduce(|| Aabb::EMPTY, |a, b| a.union(&b));
-    let span = prims
-        .par_chunks(4096)
-        .map(Span::of)
-        .reduce(|| Span::EMPTY, Span::merge);
+    let (bounds, span) = prims
+        .par_chunks_mut(CHUNK)
+        .enumerate()
+        .map(|(c, chunk)| {
+            let (mut exact, mut span) = (Aabb::EMPTY, Span::EMPTY);
+            for (k, p) in chunk.iter_mut().enumerate() {
+                let i = c * CHUNK + k;
+                let b = bounds_of(i);
+                *p = Prim {
+                    bounds: Box32::outward(&b),
+                    id: i as u32,
+                };
+                exact = exact.union(&b);
+                span.add(p);
+            }
+            (exact, span)
+        })
+        .reduce(
+            || (Aabb::EMPTY, Span::EMPTY),
+            |a, b| (a.0.union(&b.0), a.1.merge(b.1)),
+        );
     let mut nodes = Vec::with_capacity(n / 2);
     let (root, depth) = subtree(&mut prims, 0, &span, 0, &mut nodes);
     assert!(depth <= MAX_DEPTH, "BVH depth {depth} past its bound");
@@ -242,20 +261,17 @@ fn best_cut(prims: &[Prim], span: &Span) -> Option<Cut> {
     // binning (a tenth of the build's instructions went there).
     let nb = prims.len().min(BINS);
     let scale = nb as f32 / ext;
-    // Neighbouring items mostly share a bin; alternating between two sets of bins
-    // halves the chain of dependent updates.
-    let mut sets = [[(Box32::EMPTY, 0u32); BINS]; 2];
-    for (k, p) in prims.iter().enumerate() {
-        let bin = &mut sets[k & 1][bin_of(p.bounds.centroid2(axis), lo, scale, nb)];
-        bin.0 = bin.0.union(&p.bounds);
-        bin.1 += 1;
-    }
-    let bins: [(Box32, u32); BINS] = std::array::from_fn(|k| {
-        (
-            sets[0][k].0.union(&sets[1][k].0),
-            sets[0][k].1 + sets[1][k].1,
-        )
-    });
+    let fill = |chunk: &[Prim]| fill_bins(chunk, axis, lo, scale, nb);
+    // Bins merge exactly (unions and counts), so binning a big node's chunks in
+    // parallel finds the same cut; it spares the other threads waiting on the root.
+    let bins = if prims.len() >= PARALLEL_BINNING {
+        prims
+            .par_chunks(CHUNK)
+            .map(fill)
+            .reduce(|| [(Box32::EMPTY, 0); BINS], merge_bins)
+    } else {
+        fill(prims)
+    };
     let bins = &bins[..nb];
     // Areas and counts of everything at or above each bin.
     let mut right = [(0.0f32, 0u32); BINS];
@@ -284,6 +300,25 @@ fn best_cut(prims: &[Prim], span: &Span) -> Option<Cut> {
         }
     }
     best
+}
+
+type Bins = [(Box32, u32); BINS];
+
+/// The box and count of the items in each of the first `nb` bins along `axis`.
+fn fill_bins(prims: &[Prim], axis: usize, lo: f32, scale: f32, nb: usize) -> Bins {
+    // Neighbouring items mostly share a bin; alternating between two sets of bins
+    // halves the chain of dependent updates.
+    let mut sets = [[(Box32::EMPTY, 0u32); BINS]; 2];
+    for (k, p) in prims.iter().enumerate() {
+        let bin = &mut sets[k & 1][bin_of(p.bounds.centroid2(axis), lo, scale, nb)];
+        bin.0 = bin.0.union(&p.bounds);
+        bin.1 += 1;
+    }
+    merge_bins(sets[0], sets[1])
+}
+
+fn merge_bins(a: Bins, b: Bins) -> Bins {
+    std::array::from_fn(|k| (a[k].0.union(&b[k].0), a[k].1 + b[k].1))
 }
 
 /// Moves the items left of `cut` to the front, measuring both sides on the way.
