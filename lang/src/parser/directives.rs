@@ -17,6 +17,9 @@ impl Parser {
     // Kept out of `fill`, whose loop runs per token: inlined, its frame grew to 3 kB.
     #[inline(never)]
     pub(crate) fn directive(&mut self, hash: Span) -> PResult<()> {
+        if self.replayed_declaration(hash) {
+            return Ok(());
+        }
         let msg = "Too deeply nested directives: a directive is left unfinished each time \
                    round (a #declare without a value inside a loop?).";
         self.nested(hash, msg, |p| p.directive_inner(hash))
@@ -44,8 +47,8 @@ impl Parser {
             "break" => self.dir_break(span),
             "while" => self.dir_while(span),
             "for" => self.dir_for(span),
-            "declare" => self.declare_replayed(t.span, false),
-            "local" => self.declare_replayed(t.span, true),
+            "declare" => self.declare_recorded(hash, t.span, false),
+            "local" => self.declare_recorded(hash, t.span, true),
             "undef" => self.dir_undef(),
             "macro" => self.dir_macro(span),
             "include" => self.dir_include(span),
