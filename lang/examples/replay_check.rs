@@ -10,20 +10,6 @@
 
 use std::path::PathBuf;
 
-fn observed(out: &lang::ParseOutput) -> String {
-    let diags: Vec<String> = out
-        .diagnostics
-        .iter()
-        .map(|d| format!("{:?} {:?} {}", d.severity, d.span, d.message))
-        .collect();
-    format!(
-        "{}\n{}\n{:?}",
-        out.debug_output,
-        diags.join("\n"),
-        out.scene
-    )
-}
-
 fn main() {
     let mut args = std::env::args().skip(1);
     let mut library_paths = Vec::new();
@@ -45,7 +31,7 @@ fn main() {
                 parse_timeout: Some(std::time::Duration::from_secs(60)),
                 ..Default::default()
             };
-            observed(&lang::parse_file(scene, &opts))
+            lang::parse_file(scene, &opts).observed()
         };
         let (replayed, read) = (parse(false), parse(true));
         if let (Some(dir), Some(name)) = (&dump, scene.file_name()) {

@@ -89,3 +89,22 @@ pub struct ParseOutput {
     /// Everything `#debug` printed (also echoed to stderr by `parse_file`).
     pub debug_output: String,
 }
+
+impl ParseOutput {
+    /// Everything a user can observe of the parse, as text: what `#debug` printed, each
+    /// diagnostic with its place, and the scene. Two parses agree when these do (for
+    /// checking that a faster way of parsing changes nothing).
+    pub fn observed(&self) -> String {
+        let diags: Vec<String> = self
+            .diagnostics
+            .iter()
+            .map(|d| format!("{:?} {:?} {}", d.severity, d.span, d.message))
+            .collect();
+        format!(
+            "debug:\n{}\ndiagnostics:\n{}\nscene:\n{:?}",
+            self.debug_output,
+            diags.join("\n"),
+            self.scene
+        )
+    }
+}

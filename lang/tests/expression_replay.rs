@@ -15,26 +15,11 @@ fn parse(src: &str, each_time: bool) -> ParseOutput {
     parse_str("t.pov", src, &opts)
 }
 
-/// Everything observable about a parse, as text.
-fn observed(out: &ParseOutput) -> String {
-    let diags: Vec<String> = out
-        .diagnostics
-        .iter()
-        .map(|d| format!("{:?} {:?} {}", d.severity, d.span, d.message))
-        .collect();
-    format!(
-        "debug:\n{}\ndiagnostics:\n{}\nscene:\n{:?}",
-        out.debug_output,
-        diags.join("\n"),
-        out.scene
-    )
-}
-
 /// Parses `src` both ways, checks they agree, and returns the `#debug` output.
 fn same_both_ways(src: &str) -> String {
     let replayed = parse(src, false);
     let read = parse(src, true);
-    assert_eq!(observed(&replayed), observed(&read), "for:\n{src}");
+    assert_eq!(replayed.observed(), read.observed(), "for:\n{src}");
     replayed.debug_output
 }
 

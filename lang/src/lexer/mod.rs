@@ -99,6 +99,18 @@ impl Cursor {
         self.pos = self.pos.min(pos);
     }
 
+    /// A lexer over `text` (the cursor's file) from the cursor's position; the caller
+    /// stores the position it reaches back.
+    fn lexer<'a>(&'a mut self, text: &'a str) -> Lexer<'a> {
+        Lexer {
+            file: self.file,
+            src: text.as_bytes(),
+            text,
+            pos: self.pos,
+            names: &mut self.names,
+        }
+    }
+
     /// Appends up to `max` tokens of `text` (the same text on every call) to `out`. At the
     /// end of the file, or at a lexical error, it appends the `Eof` and returns the error
     /// (`Some(None)` for a clean end); `None` means there is more to lex.
@@ -111,13 +123,7 @@ impl Cursor {
         if self.done {
             return Some(None);
         }
-        let mut lx = Lexer {
-            file: self.file,
-            src: text.as_bytes(),
-            text,
-            pos: self.pos,
-            names: &mut self.names,
-        };
+        let mut lx = self.lexer(text);
         let mut n = 0;
         let result = loop {
             if n == max {

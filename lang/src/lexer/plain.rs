@@ -21,13 +21,7 @@ impl Cursor {
         if self.done {
             return (0, None);
         }
-        let mut lx = Lexer {
-            file: self.file,
-            src: text.as_bytes(),
-            text,
-            pos: self.pos,
-            names: &mut self.names,
-        };
+        let mut lx = self.lexer(text);
         let (mut count, mut last) = (0, None);
         while count < max {
             let before = lx.pos;
