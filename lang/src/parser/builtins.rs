@@ -93,7 +93,7 @@ impl Parser {
     /// A built-in constant or numeric function named by keyword `kw` (the keyword is still
     /// the next token); `None` when `kw` is neither.
     pub(crate) fn builtin_numeric(&mut self, kw: &str) -> PResult<Option<Num>> {
-        if !replayable(kw) {
+        if self.recording.is_some() && !replayable(kw) {
             self.tape_poison();
         }
         let constant = match kw {

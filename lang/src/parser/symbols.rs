@@ -334,17 +334,20 @@ impl Symbols {
     pub fn local_at(&mut self, depth: usize, name: Rc<str>, entry: Entry) {
         self.changed(&name);
         let depth = depth.min(self.top());
-        if depth == self.top() && !matches!(self.tables[depth].get(&*name), Some(Entry::Ref { .. }))
-        {
-            cache_class(self.cache.get_mut(), self.generation, &name, &entry);
-        }
+        let innermost = depth == self.top();
         match self.tables[depth].get_mut(&*name) {
             Some(Entry::Ref { .. }) => {}
             Some(e) => {
+                if innermost {
+                    cache_class(self.cache.get_mut(), self.generation, &name, &entry);
+                }
                 *e = entry;
                 return;
             }
             None => {
+                if innermost {
+                    cache_class(self.cache.get_mut(), self.generation, &name, &entry);
+                }
                 self.tables[depth].insert(name, entry);
                 return;
             }
@@ -354,7 +357,8 @@ impl Symbols {
         self.tables[t].insert(n, entry);
     }
 
-    /// Binds a macro parameter in the innermost table without writing through.
+    /// Binds a macro parameter in the innermost table (never through a reference the
+    /// name has further out).
     pub fn bind(&mut self, name: Rc<str>, entry: Entry) {
         cache_class(self.cache.get_mut(), self.generation, &name, &entry);
         let top = self.top();
